@@ -1,0 +1,103 @@
+#include "bench_dynamics.h"
+
+#include <algorithm>
+#include <chrono>
+#include <fmt/format.h>
+#include <random>
+#include <vector>
+
+#include "aimpc/model/forward_dynamics.h"
+#include "aimpc/model/robot_data.h"
+#include "aimpc/sim/mujoco_handle.h"
+#include "aimpc/sim/planning_actuation.h"
+#include "aimpc/sim/robot_model_builder.h"
+
+namespace aimpc::apps {
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+template <class F>
+std::vector<double> timePerCall(int states, int repeats, F&& call) {
+  using clock = std::chrono::steady_clock;
+  std::vector<double> us;
+  us.reserve(states);
+  for (int s = 0; s < states; ++s) {
+    call(s);  // warm-up on this state
+    const auto t0 = clock::now();
+    for (int r = 0; r < repeats; ++r) call(s);
+    const auto t1 = clock::now();
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / repeats);
+  }
+  return us;
+}
+
+}  // namespace
+
+std::string benchDynamics(const BenchDynamicsOptions& o) {
+  const std::string path = o.model_path.empty() ? sim::planningModelPath() : o.model_path;
+  const sim::MjModelPtr m = sim::loadModel(path);
+  const sim::MjDataPtr d = sim::makeData(m.get());
+  const model::RobotModel robot = sim::buildRobotModel(m.get());
+  model::RobotData data(robot);
+  const int nv = robot.nv(), nu = robot.nu(), nx = 2 * nv;
+
+  std::mt19937 rng(o.seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  std::vector<Eigen::VectorXd> xs, us;
+  for (int s = 0; s < o.states; ++s) {
+    Eigen::VectorXd x(nx), u(nu);
+    for (int i = 0; i < nv; ++i) x[i] = 0.3 * uni(rng);
+    for (int i = nv; i < nx; ++i) x[i] = uni(rng);
+    for (int k = 0; k < nu; ++k) u[k] = robot.input(k).limit * uni(rng);
+    xs.push_back(x);
+    us.push_back(u);
+  }
+
+  Eigen::MatrixXd a(nx, nx), b(nx, nu);
+  double sink = 0.0;
+  const auto fd_us = timePerCall(o.states, o.repeats, [&](int s) {
+    model::forwardDynamics(robot, data, xs[s].head(nv), xs[s].tail(nv), us[s]);
+    sink += data.qdd[0];
+  });
+  const auto lin_us = timePerCall(o.states, o.repeats, [&](int s) {
+    model::stateSpaceJacobians(robot, data, xs[s], us[s], a, b);
+    sink += a(nv, 0);
+  });
+
+  sim::PlanningActuation actuation(robot);
+  sim::ScopedControlCallback callback(actuation);
+  std::vector<mjtNum> ad(nx * nx), bd(nx * nu);
+  const auto mj_us = timePerCall(o.states, std::max(1, o.repeats / 5), [&](int s) {
+    mju_copy(d->qpos, xs[s].data(), nv);
+    mju_copy(d->qvel, xs[s].data() + nv, nv);
+    mju_copy(d->ctrl, us[s].data(), nu);
+    const mjtNum time = d->time;
+    mjd_transitionFD(m.get(), d.get(), 1e-6, 0, ad.data(), bd.data(), nullptr, nullptr);
+    d->time = time;
+    sink += ad[0];
+  });
+  const auto mj_step_us = timePerCall(o.states, o.repeats, [&](int s) {
+    mju_copy(d->qpos, xs[s].data(), nv);
+    mju_copy(d->qvel, xs[s].data() + nv, nv);
+    mju_copy(d->ctrl, us[s].data(), nu);
+    mj_forward(m.get(), d.get());
+    sink += d->qacc[0];
+  });
+
+  const double fd = median(fd_us), lin = median(lin_us), mj = median(mj_us),
+               mjf = median(mj_step_us);
+  return fmt::format(
+      "{{\"benchmark\": \"dynamics\", \"model\": \"{}\", \"nq\": {}, \"nu\": {}, \"states\": {}, "
+      "\"repeats\": {}, \"forward_dynamics_us_median\": {:.4f}, "
+      "\"linearization_us_median\": {:.4f}, \"mujoco_forward_us_median\": {:.4f}, "
+      "\"mjd_transitionFD_us_median\": {:.4f}, \"speedup_linearization_vs_mjd_transitionFD\": "
+      "{:.2f}, \"checksum\": {:.6g}}}",
+      path, nv, nu, o.states, o.repeats, fd, lin, mjf, mj, mj / lin, sink);
+}
+
+}  // namespace aimpc::apps

@@ -1,0 +1,94 @@
+// Spatial (6-D) vector algebra in the world frame, after Featherstone, "Rigid Body Dynamics
+// Algorithms" (2008), ch. 2, written as in Pinocchio's world-frame derivative algorithms
+// (Carpentier and Mansard, RSS 2018).
+//
+// Layout: a motion vector is (omega; v_O) [rad/s; m/s], the angular velocity and the velocity of
+// the body point that coincides with the world origin O; a force vector is (n_O; f) [N m; N], the
+// moment about O and the force. Everything here is expressed in the world frame at O, so motion
+// and force vectors of different bodies add directly.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace aimpc::model {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using ConstVectorRef = Eigen::Ref<const Eigen::VectorXd>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// [a]x: skew-symmetric cross-product matrix, skew(a) b = a x b.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  Eigen::Matrix3d s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
+// Motion cross product a x b (derivative of motion b under motion a).
+inline Vector6d crossMotion(const Vector6d& a, const Vector6d& b) {
+  Vector6d r;
+  const auto wa = a.head<3>(), va = a.tail<3>(), wb = b.head<3>(), vb = b.tail<3>();
+  r.head<3>() = wa.cross(wb);
+  r.tail<3>() = wa.cross(vb) + va.cross(wb);
+  return r;
+}
+
+// Force cross product a x* f = -(a x)^T f.
+inline Vector6d crossForce(const Vector6d& a, const Vector6d& f) {
+  Vector6d r;
+  const auto wa = a.head<3>(), va = a.tail<3>(), n = f.head<3>(), fl = f.tail<3>();
+  r.head<3>() = wa.cross(n) + va.cross(fl);
+  r.tail<3>() = wa.cross(fl);
+  return r;
+}
+
+// Spatial inertia of a rigid body about the world origin:
+// mass m [kg], first moment h = m c [kg m] (c: centre of mass), rotational inertia about O
+// I_O = I_c + m [c]x^T [c]x [kg m^2], all in the world frame.
+struct SpatialInertia {
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rotational = Eigen::Matrix3d::Zero();
+
+  void setZero() {
+    mass = 0.0;
+    first_moment.setZero();
+    rotational.setZero();
+  }
+
+  // Momentum of the body moving with spatial velocity m: (I_O w + h x v, m v - h x w).
+  Vector6d apply(const Vector6d& motion) const {
+    Vector6d r;
+    const auto w = motion.head<3>(), v = motion.tail<3>();
+    r.head<3>() = rotational * w + first_moment.cross(v);
+    r.tail<3>() = mass * v - first_moment.cross(w);
+    return r;
+  }
+
+  SpatialInertia& operator+=(const SpatialInertia& o) {
+    mass += o.mass;
+    first_moment += o.first_moment;
+    rotational += o.rotational;
+    return *this;
+  }
+
+  Matrix6d matrix() const {
+    Matrix6d r;
+    const Eigen::Matrix3d hx = skew(first_moment);
+    r << rotational, hx, -hx, mass * Eigen::Matrix3d::Identity();
+    return r;
+  }
+};
+
+// Time derivative of the world-frame inertia of a body moving with spatial velocity V:
+// dI/dt = V x* I - I V x, a symmetric 6x6 matrix.
+inline Matrix6d inertiaRate(const SpatialInertia& inertia, const Vector6d& V) {
+  Matrix6d vx;
+  const Eigen::Matrix3d wx = skew(V.head<3>());
+  vx << wx, Eigen::Matrix3d::Zero(), skew(V.tail<3>()), wx;
+  Matrix6d x;
+  x.noalias() = inertia.matrix() * vx;
+  return -(x + x.transpose());
+}
+
+}  // namespace aimpc::model
