@@ -76,7 +76,6 @@ std::vector<double> customNumeric(const mjModel* m, const std::string& n, int si
 model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& options) {
   model::RobotDescription d;
   d.gravity = vec3(m->opt.gravity);
-  if (m->nq != m->nv) fail("nq != nv: only hinge and slide joints are supported");
   d.dofs.resize(m->njnt);
   for (int j = 0; j < m->njnt; ++j) {
     const int t = m->jnt_type[j];
@@ -86,6 +85,7 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
     if (m->jnt_dofadr[j] != j || m->jnt_qposadr[j] != j)
       fail(fmt::format("joint '{}' is not at dof index {}", name(m, mjOBJ_JOINT, j), j));
   }
+  if (m->nq != m->nv || m->nv != m->njnt) fail("nq, nv and njnt differ");
 
   // attach[b]: the dof whose frame body b moves with (-1 = world); to_body[b]: body frame in it.
   std::vector<int> attach(m->nbody, -1);
