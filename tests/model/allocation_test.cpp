@@ -1,0 +1,43 @@
+// No heap allocation in the hot-path algorithms after RobotData is constructed.
+#include <gtest/gtest.h>
+
+#include "aimpc/model/forward_dynamics.h"
+#include "aimpc/model/frame_kinematics.h"
+#include "aimpc/model/generalized_momentum.h"
+#include "aimpc/model/inverse_dynamics_derivatives.h"
+#include "aimpc/model/kinematics.h"
+#include "allocation_counter.h"
+#include "random_robot.h"
+
+namespace aimpc::model {
+namespace {
+
+TEST(Allocation, DynamicsAndLinearizationAllocateNothing) {
+  const RobotModel model(testing::randomRobot(3, 3, true));
+  RobotData data(model);
+  const int nv = model.nv(), nx = model.nx(), nu = model.nu();
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(nx, -0.5, 0.5), u = Eigen::VectorXd::Ones(nu);
+  Eigen::MatrixXd a(nx, nx), b(nx, nu), jp(3, nv), jr(3, nv);
+  const int f = model.frameIndex("tip");
+  const auto run = [&] {
+    forwardDynamics(model, data, x.head(nv), x.tail(nv), u);
+    stateSpaceJacobians(model, data, x, u, a, b);
+    inverseDynamicsDerivatives(model, data, x.head(nv), x.tail(nv), x.head(nv));
+    coriolisTransposeVelocity(model, data, x.head(nv), x.tail(nv));
+    forwardKinematics(model, data, x.head(nv), x.tail(nv));
+    frameJacobians(model, data, f, jp, jr);
+    frameBiasAcceleration(model, data, f);
+  };
+  run();
+  testing::AllocationScope scope;
+  for (int i = 0; i < 10; ++i) run();
+  EXPECT_EQ(scope.count(), 0u);
+  // The counter works: an allocation is seen.
+  testing::AllocationScope probe;
+  auto* p = new std::vector<double>(100);
+  EXPECT_GE(probe.count(), 1u);
+  delete p;
+}
+
+}  // namespace
+}  // namespace aimpc::model
