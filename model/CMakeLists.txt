@@ -14,3 +14,5 @@ add_library(aimpc_model
 target_include_directories(aimpc_model PUBLIC include PRIVATE src)
 target_link_libraries(aimpc_model PUBLIC Eigen3::Eigen)
 add_library(aimpc::model ALIAS aimpc_model)
+# No errno from sqrt/sin/cos: lets the compiler inline them (results unchanged).
+target_compile_options(aimpc_model PRIVATE -fno-math-errno)

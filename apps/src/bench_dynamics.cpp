@@ -1,8 +1,8 @@
 #include "bench_dynamics.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
-#include <fmt/format.h>
 #include <random>
 #include <vector>
 
@@ -21,19 +21,16 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// Mean microseconds per call over `repeats` calls after one warm-up call.
 template <class F>
-std::vector<double> timePerCall(int states, int repeats, F&& call) {
+double timePerCall(int repeats, F&& call) {
   using clock = std::chrono::steady_clock;
-  std::vector<double> us;
-  us.reserve(states);
-  for (int s = 0; s < states; ++s) {
-    call(s);  // warm-up on this state
-    const auto t0 = clock::now();
-    for (int r = 0; r < repeats; ++r) call(s);
-    const auto t1 = clock::now();
-    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / repeats);
-  }
-  return us;
+  call();
+  const auto t0 = clock::now();
+  for (int r = 0; r < repeats; ++r)
+    call();
+  const auto t1 = clock::now();
+  return std::chrono::duration<double, std::micro>(t1 - t0).count() / repeats;
 }
 
 }  // namespace
@@ -51,46 +48,57 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
   std::vector<Eigen::VectorXd> xs, us;
   for (int s = 0; s < o.states; ++s) {
     Eigen::VectorXd x(nx), u(nu);
-    for (int i = 0; i < nv; ++i) x[i] = 0.3 * uni(rng);
-    for (int i = nv; i < nx; ++i) x[i] = uni(rng);
-    for (int k = 0; k < nu; ++k) u[k] = robot.input(k).limit * uni(rng);
+    for (int i = 0; i < nv; ++i) {  // inside joint ranges, so no MuJoCo limit is active
+      const auto& dof = robot.dof(i);
+      const double lo = dof.limited ? std::max(-0.3, dof.lower) : -0.3;
+      const double hi = dof.limited ? std::min(0.3, dof.upper) : 0.3;
+      x[i] = lo + (hi - lo) * 0.5 * (uni(rng) + 1.0);
+    }
+    for (int i = nv; i < nx; ++i)
+      x[i] = uni(rng);
+    for (int k = 0; k < nu; ++k)
+      u[k] = robot.input(k).limit * uni(rng);
     xs.push_back(x);
     us.push_back(u);
   }
 
   Eigen::MatrixXd a(nx, nx), b(nx, nu);
-  double sink = 0.0;
-  const auto fd_us = timePerCall(o.states, o.repeats, [&](int s) {
-    model::forwardDynamics(robot, data, xs[s].head(nv), xs[s].tail(nv), us[s]);
-    sink += data.qdd[0];
-  });
-  const auto lin_us = timePerCall(o.states, o.repeats, [&](int s) {
-    model::stateSpaceJacobians(robot, data, xs[s], us[s], a, b);
-    sink += a(nv, 0);
-  });
-
+  std::vector<mjtNum> ad(nx * nx), bd(nx * nu);
   sim::PlanningActuation actuation(robot);
   sim::ScopedControlCallback callback(actuation);
-  std::vector<mjtNum> ad(nx * nx), bd(nx * nu);
-  const auto mj_us = timePerCall(o.states, std::max(1, o.repeats / 5), [&](int s) {
+  double sink = 0.0;
+  const auto setMujocoState = [&](int s) {
     mju_copy(d->qpos, xs[s].data(), nv);
     mju_copy(d->qvel, xs[s].data() + nv, nv);
     mju_copy(d->ctrl, us[s].data(), nu);
-    const mjtNum time = d->time;
-    mjd_transitionFD(m.get(), d.get(), 1e-6, 0, ad.data(), bd.data(), nullptr, nullptr);
-    d->time = time;
-    sink += ad[0];
-  });
-  const auto mj_step_us = timePerCall(o.states, o.repeats, [&](int s) {
-    mju_copy(d->qpos, xs[s].data(), nv);
-    mju_copy(d->qvel, xs[s].data() + nv, nv);
-    mju_copy(d->ctrl, us[s].data(), nu);
-    mj_forward(m.get(), d.get());
-    sink += d->qacc[0];
-  });
+  };
+  // All methods are timed state by state, interleaved, so that they share machine conditions.
+  std::vector<double> fd_us, lin_us, mj_us, mj_fwd_us;
+  for (int s = 0; s < o.states; ++s) {
+    fd_us.push_back(timePerCall(o.repeats, [&] {
+      model::forwardDynamics(robot, data, xs[s].head(nv), xs[s].tail(nv), us[s]);
+      sink += data.qdd[0];
+    }));
+    lin_us.push_back(timePerCall(o.repeats, [&] {
+      model::stateSpaceJacobians(robot, data, xs[s], us[s], a, b);
+      sink += a(nv, 0);
+    }));
+    mj_us.push_back(timePerCall(std::max(1, o.repeats / 5), [&] {
+      setMujocoState(s);
+      const mjtNum time = d->time;
+      mjd_transitionFD(m.get(), d.get(), 1e-6, 0, ad.data(), bd.data(), nullptr, nullptr);
+      d->time = time;
+      sink += ad[0];
+    }));
+    mj_fwd_us.push_back(timePerCall(o.repeats, [&] {
+      setMujocoState(s);
+      mj_forward(m.get(), d.get());
+      sink += d->qacc[0];
+    }));
+  }
 
   const double fd = median(fd_us), lin = median(lin_us), mj = median(mj_us),
-               mjf = median(mj_step_us);
+               mjf = median(mj_fwd_us);
   return fmt::format(
       "{{\"benchmark\": \"dynamics\", \"model\": \"{}\", \"nq\": {}, \"nu\": {}, \"states\": {}, "
       "\"repeats\": {}, \"forward_dynamics_us_median\": {:.4f}, "

@@ -8,10 +8,10 @@
 namespace aimpc::apps {
 
 struct BenchDynamicsOptions {
-  int states = 200;       // random seeded states
-  int repeats = 50;       // timed calls per state and method (batched)
+  int states = 200;  // random seeded states
+  int repeats = 50;  // timed calls per state and method (batched)
   unsigned seed = 1;
-  std::string model_path; // planning MJCF; empty = shipped model
+  std::string model_path;  // planning MJCF; empty = shipped model
 };
 
 // Returns the JSON text.

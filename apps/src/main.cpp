@@ -1,10 +1,10 @@
 // aimpc: adaptive interaction MPC for mobile manipulators. Command-line entry point.
 //   aimpc bench dynamics [--states N] [--repeats N] [--seed N] [--model FILE]
 // Exit codes: 0 success, 1 task failure, 2 bad input.
+#include <fmt/format.h>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-#include <fmt/format.h>
 
 #include "bench_dynamics.h"
 

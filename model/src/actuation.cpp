@@ -4,13 +4,12 @@
 
 namespace aimpc::model {
 
-const Eigen::MatrixXd& actuationMatrix(const RobotModel& model, RobotData& data,
-                                       ConstVectorRef q) {
-  Eigen::MatrixXd& st = data.actuation;
+namespace {
+
+// S^T(q) from the Euler terms of the base orientation.
+void fillActuationMatrix(const RobotModel& model, const EulerZyxTerms& t, Eigen::MatrixXd& st) {
   st.setZero();
-  EulerZyxTerms t;
   const auto& w = model.omniwheels();
-  if (model.hasOmniwheels()) eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], false, t);
   for (int k = 0; k < model.nu(); ++k) {
     const InputDescription& in = model.input(k);
     if (in.kind == InputKind::kJoint) {
@@ -26,7 +25,16 @@ const Eigen::MatrixXd& actuationMatrix(const RobotModel& model, RobotData& data,
     st(w.dof_pitch, k) = -eg[1];
     st(w.dof_roll, k) = -eg[2];
   }
-  return st;
+}
+
+}  // namespace
+
+const Eigen::MatrixXd& actuationMatrix(const RobotModel& model, RobotData& data, ConstVectorRef q) {
+  EulerZyxTerms t;
+  const auto& w = model.omniwheels();
+  if (model.hasOmniwheels()) eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], false, t);
+  fillActuationMatrix(model, t, data.actuation);
+  return data.actuation;
 }
 
 void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef u,
@@ -42,10 +50,14 @@ void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, 
     else
       g += (w.ball_radius / w.wheel_radius) * model.wheelAxes().col(in.index) * u[k];
   }
-  if (with_derivative) data.dactuation_dq.setZero();
-  if (!model.hasOmniwheels()) return;
   EulerZyxTerms t;
-  eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], with_derivative, t);
+  if (model.hasOmniwheels())
+    eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], with_derivative, t);
+  if (with_derivative) {
+    data.dactuation_dq.setZero();
+    fillActuationMatrix(model, t, data.actuation);  // linearizations need S^T(q) too
+  }
+  if (!model.hasOmniwheels()) return;
   const Eigen::Vector3d rg = t.rotation * g;
   const Eigen::Vector3d eg = t.rate_matrix.transpose() * g;
   f[w.dof_x] += rg.y() / w.ball_radius;

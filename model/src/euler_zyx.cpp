@@ -21,12 +21,10 @@ Eigen::Matrix3d rotX(double a) {
 
 }  // namespace
 
-void eulerZyxTerms(double yaw, double pitch, double roll, bool with_derivatives,
-                   EulerZyxTerms& t) {
+void eulerZyxTerms(double yaw, double pitch, double roll, bool with_derivatives, EulerZyxTerms& t) {
   const Eigen::Matrix3d rz = rotZ(yaw), ry = rotY(pitch), rx = rotX(roll);
   t.rotation.noalias() = rz * ry * rx;
-  const double st = std::sin(pitch), ct = std::cos(pitch), sp = std::sin(roll),
-               cp = std::cos(roll);
+  const double st = std::sin(pitch), ct = std::cos(pitch), sp = std::sin(roll), cp = std::cos(roll);
   t.rate_matrix << -st, 0, 1, ct * sp, cp, 0, ct * cp, -sp, 0;
   if (!with_derivatives) return;
   const Eigen::Matrix3d ez = (Eigen::Matrix3d() << 0, -1, 0, 1, 0, 0, 0, 0, 0).finished();

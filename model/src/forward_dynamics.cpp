@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "aimpc/model/actuation.h"
+#include "dense_cholesky.h"
 #include "passes.h"
 
 namespace aimpc::model {
@@ -17,14 +18,13 @@ bool solveForward(const RobotModel& model, RobotData& data, ConstVectorRef q, Co
   data.bias = data.tau;
   detail::compositePass(model, data, with_derivative);
   detail::massMatrixFromComposite(model, data);
-  data.mass_llt.compute(data.mass_matrix);
-  if (data.mass_llt.info() != Eigen::Success) {
+  if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
   actuationForce(model, data, q, u, with_derivative);
   data.qdd = data.actuation_force - data.bias;
-  data.mass_llt.solveInPlace(data.qdd);
+  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
   return true;
 }
 
@@ -41,15 +41,11 @@ bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstV
   const ConstVectorRef qdd(data.qdd);
   detail::accelerationPass(model, data, &v, &qdd, true);
   detail::inverseDynamicsDerivativePairs(model, data);
-  actuationMatrix(model, data, q);
   const int nv = model.nv(), nu = model.nu();
   data.rhs.leftCols(nv) = data.dactuation_dq - data.dtau_dq;
   data.rhs.middleCols(nv, nv) = -data.dtau_dv;
   data.rhs.rightCols(nu) = data.actuation;
-  data.mass_llt.solveInPlace(data.rhs);
-  data.dqdd_dq = data.rhs.leftCols(nv);
-  data.dqdd_dv = data.rhs.middleCols(nv, nv);
-  data.dqdd_du = data.rhs.rightCols(nu);
+  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
   return true;
 }
 
@@ -58,12 +54,12 @@ bool stateSpaceJacobians(const RobotModel& model, RobotData& data, ConstVectorRe
                          Eigen::Ref<Eigen::MatrixXd> b) {
   const int nv = model.nv();
   const bool ok = forwardDynamicsDerivatives(model, data, x.head(nv), x.tail(nv), u);
-  a.setZero();
-  b.setZero();
+  a.topLeftCorner(nv, nv).setZero();
   a.topRightCorner(nv, nv).setIdentity();
-  a.bottomLeftCorner(nv, nv) = data.dqdd_dq;
-  a.bottomRightCorner(nv, nv) = data.dqdd_dv;
-  b.bottomRows(nv) = data.dqdd_du;
+  b.topRows(nv).setZero();
+  a.bottomLeftCorner(nv, nv) = data.dqdd_dq();
+  a.bottomRightCorner(nv, nv) = data.dqdd_dv();
+  b.bottomRows(nv) = data.dqdd_du();
   return ok;
 }
 

@@ -23,8 +23,7 @@ void frameJacobians(const RobotModel& model, const RobotData& data, int frame,
   }
 }
 
-FrameAcceleration frameBiasAcceleration(const RobotModel& model, const RobotData& data,
-                                        int frame) {
+FrameAcceleration frameBiasAcceleration(const RobotModel& model, const RobotData& data, int frame) {
   const int parent = model.frame(frame).parent_dof;
   if (parent < 0) return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   // Spatial velocity-product acceleration sum_l (V_l x s_l) v_l along the chain; with s_l v_l =

@@ -9,7 +9,8 @@ const Eigen::VectorXd& coriolisTransposeVelocity(const RobotModel& model, RobotD
   detail::kinematicsPass(model, data, q);
   detail::velocityPass(model, data, v);
   const int nv = model.nv();
-  for (int i = 0; i < nv; ++i) data.subtree_momentum[i] = data.momentum[i];
+  for (int i = 0; i < nv; ++i)
+    data.subtree_momentum[i] = data.momentum[i];
   for (int i = nv - 1; i >= 0; --i) {
     const int p = model.dof(i).parent;
     if (p >= 0) data.subtree_momentum[p] += data.subtree_momentum[i];

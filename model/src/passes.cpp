@@ -1,8 +1,30 @@
 #include "passes.h"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace aimpc::model::detail {
+namespace {
+
+// out = r0 * Rot(axis, angle); coordinate axes take a 12-multiply shortcut.
+void rotateAboutAxis(const Eigen::Matrix3d& r0, const Eigen::Vector3d& axis, double angle,
+                     Eigen::Matrix3d& out) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  int k = -1;
+  for (int a = 0; a < 3; ++a)
+    if (axis[a] == 1.0 && axis[(a + 1) % 3] == 0.0 && axis[(a + 2) % 3] == 0.0) k = a;
+  if (k < 0) {
+    out.noalias() = r0 * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+    return;
+  }
+  // Rotation about e_k mixes columns k+1 and k+2 (cyclic): e1' = c e1 + s e2, e2' = -s e1 + c e2.
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  out.col(k) = r0.col(k);
+  out.col(i) = c * r0.col(i) + s * r0.col(j);
+  out.col(j) = c * r0.col(j) - s * r0.col(i);
+}
+
+}  // namespace
 
 void kinematicsPass(const RobotModel& model, RobotData& data, ConstVectorRef q) {
   const int nv = model.nv();
@@ -22,7 +44,7 @@ void kinematicsPass(const RobotModel& model, RobotData& data, ConstVectorRef q) 
     const Eigen::Vector3d axis = r0 * d.axis;
     Vector6d& s = data.motion_subspace[i];
     if (d.type == JointType::kRevolute) {
-      data.rotation[i].noalias() = r0 * Eigen::AngleAxisd(q[i], d.axis).toRotationMatrix();
+      rotateAboutAxis(r0, d.axis, q[i], data.rotation[i]);
       s.head<3>() = axis;
       s.tail<3>() = origin.cross(axis);
     } else {
@@ -143,25 +165,26 @@ void inverseDynamicsDerivativePairs(const RobotModel& model, RobotData& data) {
     data.psi[j] = crossMotion(vp, s);
     data.xi[j] = crossMotion(ap, s) - crossMotion(data.psi[j], vp);
     data.inertia_s[j] = ic.apply(s);
-    data.inertia_rate_s[j].noalias() = bc * s;
-    data.gamma[j] = crossForce(s, data.subtree_force[j]) + ic.apply(data.xi[j]) +
-                    crossForce(data.psi[j], hc);
+    // e_j = Bc s_j - s_j x* hc, so that hc . (s_j x y) + (Bc s_j) . y = e_j . y
+    const Vector6d bs = bc * s;
+    const Vector6d sxh = crossForce(s, hc);
+    data.inertia_rate_s[j] = bs - sxh;
+    data.gamma[j] =
+        crossForce(s, data.subtree_force[j]) + ic.apply(data.xi[j]) + crossForce(data.psi[j], hc);
     data.gamma[j].noalias() += bc * data.psi[j];
-    data.delta[j] = 2.0 * ic.apply(data.psi[j]) + data.inertia_rate_s[j] + crossForce(s, hc);
+    data.delta[j] = 2.0 * ic.apply(data.psi[j]) + bs + sxh;
   }
   data.dtau_dq.setZero();
   data.dtau_dv.setZero();
   for (int i = 0; i < nv; ++i) {
-    const Vector6d& si = data.motion_subspace[i];
     const Vector6d& ai = data.inertia_s[i];
-    const Vector6d& bi = data.inertia_rate_s[i];
-    const Vector6d& hi = data.subtree_momentum[i];
+    const Vector6d& ei = data.inertia_rate_s[i];
     for (int j = i; j >= 0; j = model.dof(j).parent) {
       const Vector6d& sj = data.motion_subspace[j];
       const Vector6d& psij = data.psi[j];
       // Row i (descendant or self), column j (ancestor or self).
-      data.dtau_dq(i, j) = ai.dot(data.xi[j]) + bi.dot(psij) + hi.dot(crossMotion(si, psij));
-      data.dtau_dv(i, j) = 2.0 * ai.dot(psij) + bi.dot(sj) + hi.dot(crossMotion(si, sj));
+      data.dtau_dq(i, j) = ai.dot(data.xi[j]) + ei.dot(psij);
+      data.dtau_dv(i, j) = 2.0 * ai.dot(psij) + ei.dot(sj);
       if (j != i) {
         // Row j (strict ancestor), column i.
         data.dtau_dq(j, i) = sj.dot(data.gamma[i]);

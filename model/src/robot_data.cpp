@@ -30,11 +30,9 @@ RobotData::RobotData(const RobotModel& model)
       actuation(Eigen::MatrixXd::Zero(model.nv(), model.nu())),
       actuation_force(Eigen::VectorXd::Zero(model.nv())),
       dactuation_dq(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
-      mass_llt(model.nv()),
+      mass_factor(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
+      mass_factor_inv_diag(Eigen::VectorXd::Zero(model.nv())),
       qdd(Eigen::VectorXd::Zero(model.nv())),
-      dqdd_dq(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
-      dqdd_dv(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
-      dqdd_du(Eigen::MatrixXd::Zero(model.nv(), model.nu())),
-      rhs(Eigen::MatrixXd::Zero(model.nv(), 2 * model.nv() + model.nu())) {}
+      rhs(model.nv(), 2 * model.nv() + model.nu()) {}
 
 }  // namespace aimpc::model

@@ -13,12 +13,14 @@ namespace {
   throw std::invalid_argument("RobotModel: " + what);
 }
 
-bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+bool finite(const Eigen::MatrixXd& m) {
+  return m.allFinite();
+}
 
 void checkDof(const DofDescription& d, int i) {
   const std::string who = "dof " + std::to_string(i) + " '" + d.name + "'";
-  if (d.parent < -1 || d.parent >= i) fail(who + ": parent " + std::to_string(d.parent) +
-                                           " must be -1 or a lower dof index");
+  if (d.parent < -1 || d.parent >= i)
+    fail(who + ": parent " + std::to_string(d.parent) + " must be -1 or a lower dof index");
   if (!finite(d.placement_rotation) || !finite(d.placement_translation) || !finite(d.axis) ||
       !std::isfinite(d.mass) || !finite(d.com) || !finite(d.inertia_com) ||
       !std::isfinite(d.armature))
@@ -40,7 +42,8 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
   nv_ = static_cast<int>(d_.dofs.size());
   if (nv_ == 0) fail("no degrees of freedom");
   if (!d_.gravity.allFinite()) fail("non-finite gravity");
-  for (int i = 0; i < nv_; ++i) checkDof(d_.dofs[i], i);
+  for (int i = 0; i < nv_; ++i)
+    checkDof(d_.dofs[i], i);
   for (const auto& f : d_.frames) {
     if (f.parent_dof < -1 || f.parent_dof >= nv_) fail("frame '" + f.name + "': bad parent dof");
     if (!finite(f.rotation) || !finite(f.translation)) fail("frame '" + f.name + "': non-finite");
@@ -100,7 +103,8 @@ bool RobotModel::isAncestorOrSelf(int j, int i) const {
 
 double RobotModel::totalMass() const {
   double m = 0.0;
-  for (const auto& d : d_.dofs) m += d.mass;
+  for (const auto& d : d_.dofs)
+    m += d.mass;
   return m;
 }
 

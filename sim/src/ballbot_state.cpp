@@ -1,8 +1,8 @@
 #include "aimpc/sim/ballbot_state.h"
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
-#include <fmt/format.h>
 
 #include "aimpc/model/euler_zyx.h"
 #include "aimpc/sim/mujoco_handle.h"
@@ -18,7 +18,9 @@ int joint(const mjModel* m, const char* name, int type) {
   return j;
 }
 
-Eigen::Quaterniond quat(const mjtNum* q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
+Eigen::Quaterniond quat(const mjtNum* q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
 void setQuat(mjtNum* dst, const Eigen::Quaterniond& q) {
   dst[0] = q.w();
   dst[1] = q.x();
@@ -101,14 +103,16 @@ void BallbotTruthState::write(const mjModel* m, mjData* d,
   d->qvel[ball_dof_] = v[w.dof_x];
   d->qvel[ball_dof_ + 1] = v[w.dof_y];
   const Eigen::Vector3d w_ball(-v[w.dof_y] / ball_radius_, v[w.dof_x] / ball_radius_, 0.0);
-  for (int i = 0; i < 3; ++i) d->qvel[ball_dof_ + 3 + i] = w_ball[i];  // ball frame = world
+  for (int i = 0; i < 3; ++i)
+    d->qvel[ball_dof_ + 3 + i] = w_ball[i];  // ball frame = world
   model::EulerZyxTerms t;
   model::eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], false, t);
   setQuat(d->qpos + base_qpos_, Eigen::Quaterniond(t.rotation));
   const Eigen::Vector3d w_base_body =
       t.rate_matrix * Eigen::Vector3d(v[w.dof_yaw], v[w.dof_pitch], v[w.dof_roll]);
   const Eigen::Vector3d w_rel = w_base_body - t.rotation.transpose() * w_ball;
-  for (int i = 0; i < 3; ++i) d->qvel[base_dof_ + i] = w_rel[i];
+  for (int i = 0; i < 3; ++i)
+    d->qvel[base_dof_ + i] = w_rel[i];
   for (size_t k = 0; k < arm_dof_.size(); ++k) {
     d->qpos[arm_truth_qpos_[k]] = q[arm_dof_[k]];
     d->qvel[arm_truth_dof_[k]] = v[arm_dof_[k]];

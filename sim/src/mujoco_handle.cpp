@@ -1,8 +1,8 @@
 #include "aimpc/sim/mujoco_handle.h"
 
+#include <fmt/format.h>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <mutex>
 
 #ifndef AIMPC_DEFAULT_MODELS_DIR
@@ -14,20 +14,33 @@ namespace {
 
 thread_local std::string g_last_warning;
 
-void onError(const char* msg) { throw MujocoError(std::string("MuJoCo error: ") + msg); }
-void onWarning(const char* msg) { g_last_warning = msg; }
+void onError(const char* msg) {
+  throw MujocoError(std::string("MuJoCo error: ") + msg);
+}
+void onWarning(const char* msg) {
+  g_last_warning = msg;
+}
 
 const char* warningName(int i) {
   switch (i) {
-    case mjWARN_INERTIA: return "mjWARN_INERTIA";
-    case mjWARN_CONTACTFULL: return "mjWARN_CONTACTFULL";
-    case mjWARN_CNSTRFULL: return "mjWARN_CNSTRFULL";
-    case mjWARN_VGEOMFULL: return "mjWARN_VGEOMFULL";
-    case mjWARN_BADQPOS: return "mjWARN_BADQPOS";
-    case mjWARN_BADQVEL: return "mjWARN_BADQVEL";
-    case mjWARN_BADQACC: return "mjWARN_BADQACC";
-    case mjWARN_BADCTRL: return "mjWARN_BADCTRL";
-    default: return "mjWARN_UNKNOWN";
+    case mjWARN_INERTIA:
+      return "mjWARN_INERTIA";
+    case mjWARN_CONTACTFULL:
+      return "mjWARN_CONTACTFULL";
+    case mjWARN_CNSTRFULL:
+      return "mjWARN_CNSTRFULL";
+    case mjWARN_VGEOMFULL:
+      return "mjWARN_VGEOMFULL";
+    case mjWARN_BADQPOS:
+      return "mjWARN_BADQPOS";
+    case mjWARN_BADQVEL:
+      return "mjWARN_BADQVEL";
+    case mjWARN_BADQACC:
+      return "mjWARN_BADQACC";
+    case mjWARN_BADCTRL:
+      return "mjWARN_BADCTRL";
+    default:
+      return "mjWARN_UNKNOWN";
   }
 }
 
@@ -41,7 +54,9 @@ void installMujocoHandlers() {
   });
 }
 
-std::string lastMujocoWarning() { return g_last_warning; }
+std::string lastMujocoWarning() {
+  return g_last_warning;
+}
 
 MjModelPtr loadModel(const std::string& path) {
   installMujocoHandlers();
@@ -64,8 +79,12 @@ std::string modelsDirectory() {
   return AIMPC_DEFAULT_MODELS_DIR;
 }
 
-std::string planningModelPath() { return modelsDirectory() + "/planning/ballbot.xml"; }
-std::string truthModelPath() { return modelsDirectory() + "/truth/ballbot.xml"; }
+std::string planningModelPath() {
+  return modelsDirectory() + "/planning/ballbot.xml";
+}
+std::string truthModelPath() {
+  return modelsDirectory() + "/truth/ballbot.xml";
+}
 
 std::string activeWarning(const mjData* data) {
   for (int i = 0; i < mjNWARNING; ++i) {

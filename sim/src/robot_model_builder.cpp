@@ -1,8 +1,8 @@
 #include "aimpc/sim/robot_model_builder.h"
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "aimpc/sim/mujoco_handle.h"
 
@@ -18,7 +18,9 @@ struct Placement {
 Eigen::Matrix3d quatToMatrix(const mjtNum* q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
 }
-Eigen::Vector3d vec3(const mjtNum* v) { return {v[0], v[1], v[2]}; }
+Eigen::Vector3d vec3(const mjtNum* v) {
+  return {v[0], v[1], v[2]};
+}
 
 std::string name(const mjModel* m, mjtObj type, int id) {
   const char* n = mj_id2name(m, type, id);
@@ -46,10 +48,11 @@ void checkBaseJoint(const model::RobotDescription& d, int dof, const char* jname
   const auto& j = d.dofs[dof];
   if (j.type != type || (j.axis - axis).norm() > 1e-9 || j.parent != parent ||
       (j.placement_rotation - Eigen::Matrix3d::Identity()).norm() > 1e-9)
-    fail(fmt::format("joint '{}' must be a {} along ({}, {}, {}) directly after the previous base "
-                     "joint (ZYX Euler base at the ball centre)",
-                     jname, type == model::JointType::kPrismatic ? "slide" : "hinge", axis.x(),
-                     axis.y(), axis.z()));
+    fail(
+        fmt::format("joint '{}' must be a {} along ({}, {}, {}) directly after the previous base "
+                    "joint (ZYX Euler base at the ball centre)",
+                    jname, type == model::JointType::kPrismatic ? "slide" : "hinge", axis.x(),
+                    axis.y(), axis.z()));
 }
 
 int dofByName(const model::RobotDescription& d, const char* n) {
@@ -123,9 +126,10 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
         dof.lower = m->jnt_range[2 * j];
         dof.upper = m->jnt_range[2 * j + 1];
         if (m->dof_damping[j] != 0.0 || m->jnt_stiffness[j] != 0.0 || m->dof_frictionloss[j] != 0.0)
-          fail(fmt::format("joint '{}' has damping, stiffness or frictionloss, which the "
-                           "planning dynamics does not model",
-                           dof.name));
+          fail(
+              fmt::format("joint '{}' has damping, stiffness or frictionloss, which the "
+                          "planning dynamics does not model",
+                          dof.name));
         previous_anchor = anchor;
       }
       attach[b] = j0 + njnt - 1;
@@ -145,8 +149,9 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
     dof.mass = s.mass;
     if (s.mass > 0.0) {
       dof.com = s.first_moment / s.mass;
-      dof.inertia_com = s.rotational - s.mass * (dof.com.squaredNorm() * Eigen::Matrix3d::Identity() -
-                                                 dof.com * dof.com.transpose());
+      dof.inertia_com =
+          s.rotational - s.mass * (dof.com.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                   dof.com * dof.com.transpose());
     } else {
       dof.inertia_com = s.rotational;
     }
@@ -169,7 +174,8 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
     w.wheel_radius = customNumeric(m, "aimpc_wheel_radius", 1)[0];
     w.zenith = customNumeric(m, "aimpc_wheel_zenith", 1)[0];
     const auto az = customNumeric(m, "aimpc_wheel_azimuth", 3);
-    for (int i = 0; i < 3; ++i) w.azimuth[i] = az[i];
+    for (int i = 0; i < 3; ++i)
+      w.azimuth[i] = az[i];
     const double ball_inertia = customNumeric(m, "aimpc_ball_inertia", 1)[0];
     w.dof_x = dofByName(d, "ball_x");
     w.dof_y = dofByName(d, "ball_y");
@@ -178,8 +184,7 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
     w.dof_roll = dofByName(d, "base_roll");
     using model::JointType;
     checkBaseJoint(d, w.dof_x, "ball_x", JointType::kPrismatic, Eigen::Vector3d::UnitX(), -1);
-    checkBaseJoint(d, w.dof_y, "ball_y", JointType::kPrismatic, Eigen::Vector3d::UnitY(),
-                   w.dof_x);
+    checkBaseJoint(d, w.dof_y, "ball_y", JointType::kPrismatic, Eigen::Vector3d::UnitY(), w.dof_x);
     checkBaseJoint(d, w.dof_yaw, "base_yaw", JointType::kRevolute, Eigen::Vector3d::UnitZ(),
                    w.dof_y);
     checkBaseJoint(d, w.dof_pitch, "base_pitch", JointType::kRevolute, Eigen::Vector3d::UnitY(),
@@ -193,8 +198,8 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
                          d.dofs[dof].armature, expected_armature));
     const double z = d.dofs[w.dof_x].placement_translation.z();
     if (std::abs(z - w.ball_radius) > 1e-9)
-      fail(fmt::format("ball centre height {} differs from aimpc_ball_radius {}", z,
-                       w.ball_radius));
+      fail(
+          fmt::format("ball centre height {} differs from aimpc_ball_radius {}", z, w.ball_radius));
     d.has_omniwheels = true;
   }
 
@@ -211,8 +216,11 @@ model::RobotModel buildRobotModel(const mjModel* m, const RobotModelOptions& opt
       fail(fmt::format("actuator '{}' must be a plain motor", in.name));
     const bool zero_gear = std::all_of(gear, gear + 6, [](mjtNum g) { return g == 0.0; });
     if (zero_gear && in.name.rfind("wheel_", 0) == 0 && in.name.size() == 7) {
-      if (!ballbot) fail(fmt::format("actuator '{}' is a wheel but the model has no ballbot "
-                                     "numerics", in.name));
+      if (!ballbot)
+        fail(
+            fmt::format("actuator '{}' is a wheel but the model has no ballbot "
+                        "numerics",
+                        in.name));
       in.kind = model::InputKind::kWheel;
       in.index = in.name[6] - '0';
       if (in.index < 0 || in.index > 2) fail(fmt::format("actuator '{}': wheel index", in.name));

@@ -44,7 +44,8 @@ TEST(Actuation, EqualsVirtualPowerMapAtRandomConfigurations) {
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::VectorXd q(nv);
-    for (int i = 0; i < nv; ++i) q[i] = 0.6 * uni(rng);
+    for (int i = 0; i < nv; ++i)
+      q[i] = 0.6 * uni(rng);
     // J_phi column j: wheel speeds for v = e_j.
     Eigen::MatrixXd jphi(3, nv);
     forwardKinematics(model, kin, q);
@@ -60,8 +61,7 @@ TEST(Actuation, EqualsVirtualPowerMapAtRandomConfigurations) {
       const Eigen::Matrix3d rm = kin.rotation[w.dof_roll];
       const Eigen::Vector3d omega_body = vee(r.transpose() * (rp - rm) / (2 * h));
       const Eigen::Vector3d omega_ball =
-          Eigen::Vector3d(j == w.dof_y ? -1.0 : 0.0, j == w.dof_x ? 1.0 : 0.0, 0.0) /
-          w.ball_radius;
+          Eigen::Vector3d(j == w.dof_y ? -1.0 : 0.0, j == w.dof_x ? 1.0 : 0.0, 0.0) / w.ball_radius;
       for (int i = 0; i < 3; ++i)
         jphi(i, j) = (w.ball_radius / w.wheel_radius) *
                      model.wheelAxes().col(i).dot(r.transpose() * omega_ball - omega_body);
@@ -77,8 +77,10 @@ TEST(Actuation, ForceDerivativeMatchesFiniteDifferences) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   Eigen::VectorXd q(model.nv()), u(model.nu());
-  for (int i = 0; i < model.nv(); ++i) q[i] = 0.6 * uni(rng);
-  for (int k = 0; k < model.nu(); ++k) u[k] = 5 * uni(rng);
+  for (int i = 0; i < model.nv(); ++i)
+    q[i] = 0.6 * uni(rng);
+  for (int k = 0; k < model.nu(); ++k)
+    u[k] = 5 * uni(rng);
   actuationForce(model, data, q, u, true);
   EXPECT_LT((data.actuation_force - actuationMatrix(model, scratch, q) * u).norm(), 1e-12);
   const auto f = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {

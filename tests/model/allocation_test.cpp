@@ -30,7 +30,8 @@ TEST(Allocation, DynamicsAndLinearizationAllocateNothing) {
   };
   run();
   testing::AllocationScope scope;
-  for (int i = 0; i < 10; ++i) run();
+  for (int i = 0; i < 10; ++i)
+    run();
   EXPECT_EQ(scope.count(), 0u);
   // The counter works: an allocation is seen.
   testing::AllocationScope probe;

@@ -24,8 +24,10 @@ Sample sample(const RobotModel& model, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   Sample s{Eigen::VectorXd(model.nv()), Eigen::VectorXd(model.nv()), Eigen::VectorXd(model.nu())};
-  for (int i = 0; i < model.nv(); ++i) s.q[i] = 0.5 * uni(rng), s.v[i] = 2 * uni(rng);
-  for (int k = 0; k < model.nu(); ++k) s.u[k] = model.input(k).limit * uni(rng);
+  for (int i = 0; i < model.nv(); ++i)
+    s.q[i] = 0.5 * uni(rng), s.v[i] = 2 * uni(rng);
+  for (int k = 0; k < model.nu(); ++k)
+    s.u[k] = model.input(k).limit * uni(rng);
   return s;
 }
 
@@ -59,9 +61,9 @@ TEST(ForwardDynamics, DerivativesMatchFiniteDifferences) {
       forwardDynamics(model, scratch, s.q, s.v, x);
       return scratch.qdd;
     };
-    EXPECT_LT(relativeError(data.dqdd_dq, centralDifference(fq, s.q)), 1e-6) << "seed " << seed;
-    EXPECT_LT(relativeError(data.dqdd_dv, centralDifference(fv, s.v)), 1e-6) << "seed " << seed;
-    EXPECT_LT(relativeError(data.dqdd_du, centralDifference(fu, s.u)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relativeError(data.dqdd_dq(), centralDifference(fq, s.q)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relativeError(data.dqdd_dv(), centralDifference(fv, s.v)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relativeError(data.dqdd_du(), centralDifference(fu, s.u)), 1e-6) << "seed " << seed;
   }
 }
 
@@ -77,8 +79,8 @@ TEST(ForwardDynamics, StateSpaceJacobiansHaveKinematicBlocks) {
   EXPECT_EQ(a.topLeftCorner(nv, nv), Eigen::MatrixXd::Zero(nv, nv));
   EXPECT_EQ(a.topRightCorner(nv, nv), Eigen::MatrixXd::Identity(nv, nv));
   EXPECT_EQ(b.topRows(nv), Eigen::MatrixXd::Zero(nv, model.nu()));
-  EXPECT_EQ(a.bottomLeftCorner(nv, nv), data.dqdd_dq);
-  EXPECT_EQ(b.bottomRows(nv), data.dqdd_du);
+  EXPECT_EQ(a.bottomLeftCorner(nv, nv), Eigen::MatrixXd(data.dqdd_dq()));
+  EXPECT_EQ(b.bottomRows(nv), Eigen::MatrixXd(data.dqdd_du()));
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ TEST(FrameKinematics, JacobiansAndBiasMatchFiniteDifferences) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     Eigen::VectorXd q(nv), v(nv);
-    for (int i = 0; i < nv; ++i) q[i] = uni(rng), v[i] = uni(rng);
+    for (int i = 0; i < nv; ++i)
+      q[i] = uni(rng), v[i] = uni(rng);
     forwardKinematics(model, data, q, v);
     Eigen::MatrixXd jp(3, nv), jr(3, nv);
     frameJacobians(model, data, f, jp, jr);

@@ -19,7 +19,8 @@ TEST(GeneralizedMomentum, CoriolisTransposeEqualsMdotMinusC) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     Eigen::VectorXd q(nv), v(nv);
-    for (int i = 0; i < nv; ++i) q[i] = uni(rng), v[i] = 2 * uni(rng);
+    for (int i = 0; i < nv; ++i)
+      q[i] = uni(rng), v[i] = 2 * uni(rng);
     const double h = 1e-6;
     const Eigen::MatrixXd mp = massMatrix(model, data, q + h * v);
     const Eigen::MatrixXd mm = massMatrix(model, data, q - h * v);

@@ -28,7 +28,8 @@ TEST_P(InverseDynamicsDerivatives, MatchFiniteDifferences) {
     std::mt19937 rng(100 + seed);
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     Eigen::VectorXd q(nv), v(nv), a(nv);
-    for (int i = 0; i < nv; ++i) q[i] = uni(rng), v[i] = 2 * uni(rng), a[i] = 3 * uni(rng);
+    for (int i = 0; i < nv; ++i)
+      q[i] = uni(rng), v[i] = 2 * uni(rng), a[i] = 3 * uni(rng);
 
     inverseDynamicsDerivatives(model, data, q, v, a);
     const Eigen::MatrixXd dq = data.dtau_dq, dv = data.dtau_dv, m = data.mass_matrix;
@@ -61,7 +62,8 @@ TEST(InverseDynamics, EqualsMassMatrixTimesAccelerationPlusBias) {
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   const int nv = model.nv();
   Eigen::VectorXd q(nv), v(nv), a(nv);
-  for (int i = 0; i < nv; ++i) q[i] = uni(rng), v[i] = uni(rng), a[i] = uni(rng);
+  for (int i = 0; i < nv; ++i)
+    q[i] = uni(rng), v[i] = uni(rng), a[i] = uni(rng);
   const Eigen::MatrixXd m = massMatrix(model, data, q);
   const Eigen::VectorXd n = biasForces(model, data, q, v);
   const Eigen::VectorXd tau = inverseDynamics(model, data, q, v, a);

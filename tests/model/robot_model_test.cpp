@@ -18,7 +18,8 @@ void expectRejected(const RobotDescription& d, const std::string& fragment) {
 }
 
 TEST(RobotModel, AcceptsRandomTrees) {
-  for (unsigned s = 0; s < 5; ++s) EXPECT_NO_THROW(RobotModel(testing::randomRobot(s, 4, true)));
+  for (unsigned s = 0; s < 5; ++s)
+    EXPECT_NO_THROW(RobotModel(testing::randomRobot(s, 4, true)));
 }
 
 TEST(RobotModel, RejectsBadParentNamingDof) {

@@ -33,9 +33,10 @@ TEST(RobotModelBuilder, PlanningModelStructure) {
   EXPECT_EQ(p.robot.nv(), 8);
   EXPECT_EQ(p.robot.nu(), 6);
   EXPECT_TRUE(p.robot.hasOmniwheels());
-  const char* names[] = {"ball_x",       "ball_y",         "base_yaw", "base_pitch",
-                         "base_roll",    "shoulder_yaw",   "shoulder_pitch", "elbow"};
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.robot.dof(i).name, names[i]);
+  const char* names[] = {"ball_x",    "ball_y",       "base_yaw",       "base_pitch",
+                         "base_roll", "shoulder_yaw", "shoulder_pitch", "elbow"};
+  for (int i = 0; i < 8; ++i)
+    EXPECT_EQ(p.robot.dof(i).name, names[i]);
   EXPECT_NEAR(p.robot.totalMass(), 25.01, 1e-12);
   EXPECT_EQ(p.robot.input(0).kind, model::InputKind::kWheel);
   EXPECT_EQ(p.robot.input(3).kind, model::InputKind::kJoint);
@@ -52,7 +53,7 @@ TEST(RobotModelBuilder, MassMatrixEqualsMujoco) {
     setState(p.mj.get(), p.mjd.get(), q, v);
     mj_forward(p.mj.get(), p.mjd.get());
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(p.robot.nv(),
-                                                                               p.robot.nv());
+                                                                                p.robot.nv());
     mj_fullM(p.mj.get(), full.data(), p.mjd->qM);
     mj_m = full;
     const Eigen::MatrixXd& m = model::massMatrix(p.robot, p.data, q);
@@ -94,7 +95,7 @@ TEST(RobotModelBuilder, GraspJacobiansEqualMujoco) {
     const model::FramePose pose = model::framePose(p.robot, p.data, frame);
     const Eigen::Map<const Eigen::Vector3d> xpos(p.mjd->site_xpos + 3 * site);
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> xmat(p.mjd->site_xmat +
-                                                                             9 * site);
+                                                                              9 * site);
     ASSERT_LT((pose.translation - xpos).norm(), 1e-12);
     ASSERT_LT((pose.rotation - xmat).norm(), 1e-12);
   }

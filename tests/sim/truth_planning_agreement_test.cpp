@@ -51,7 +51,8 @@ Comparison runBoth(const Eigen::VectorXd& x0, const Eigen::VectorXd& u, double d
   const MjDataPtr d = makeData(truth.get());
   const BallbotTruthState state(truth.get(), p.robot);
   state.write(truth.get(), d.get(), x0);
-  for (int k = 0; k < p.robot.nu(); ++k) d->ctrl[k] = u[k];  // same actuator order
+  for (int k = 0; k < p.robot.nu(); ++k)
+    d->ctrl[k] = u[k];  // same actuator order
   const double dt = truth->opt.timestep;
   const int steps = static_cast<int>(std::lround(duration / dt));
   const auto plan = planningTrajectory(p, x0, u, dt, steps);
@@ -68,8 +69,8 @@ Comparison runBoth(const Eigen::VectorXd& x0, const Eigen::VectorXd& u, double d
 }
 
 void report(const char* what, const Comparison& c) {
-  std::cout << what << "\n  excursion      " << c.excursion.transpose()
-            << "\n  relative error " << c.relative_error.transpose() << "\n";
+  std::cout << what << "\n  excursion      " << c.excursion.transpose() << "\n  relative error "
+            << c.relative_error.transpose() << "\n";
 }
 
 TEST(TruthPlanningAgreement, SameTorquesFor300ms) {

@@ -36,12 +36,14 @@ struct RandomState {
   }
   Eigen::VectorXd v(const model::RobotModel& m) {
     Eigen::VectorXd v(m.nv());
-    for (int i = 0; i < m.nv(); ++i) v[i] = 2.0 * uni(rng);
+    for (int i = 0; i < m.nv(); ++i)
+      v[i] = 2.0 * uni(rng);
     return v;
   }
   Eigen::VectorXd u(const model::RobotModel& m) {
     Eigen::VectorXd u(m.nu());
-    for (int k = 0; k < m.nu(); ++k) u[k] = m.input(k).limit * uni(rng);
+    for (int k = 0; k < m.nu(); ++k)
+      u[k] = m.input(k).limit * uni(rng);
     return u;
   }
   std::mt19937 rng;

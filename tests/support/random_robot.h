@@ -15,7 +15,8 @@ inline model::RobotDescription randomRobot(unsigned seed, int n_extra, bool ball
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   auto vec = [&] { return Eigen::Vector3d(uni(rng), uni(rng), uni(rng)); };
   auto rot = [&] {
-    return Eigen::Quaterniond(uni(rng), uni(rng), uni(rng), uni(rng)).normalized()
+    return Eigen::Quaterniond(uni(rng), uni(rng), uni(rng), uni(rng))
+        .normalized()
         .toRotationMatrix();
   };
   auto inertia = [&] {
@@ -58,8 +59,8 @@ inline model::RobotDescription randomRobot(unsigned seed, int n_extra, bool ball
     w.zenith = M_PI / 4;
     w.azimuth = {0.0, 2 * M_PI / 3, 4 * M_PI / 3};
     for (int i = 0; i < 3; ++i)
-      desc.inputs.push_back({std::string("wheel_").append(std::to_string(i)),
-                             model::InputKind::kWheel, i, 1.0, 10});
+      desc.inputs.push_back(
+          {std::string("wheel_").append(std::to_string(i)), model::InputKind::kWheel, i, 1.0, 10});
   }
   for (int k = 0; k < n_extra; ++k) {
     const int i = base + k;
@@ -77,7 +78,8 @@ inline model::RobotDescription randomRobot(unsigned seed, int n_extra, bool ball
     d.com = 0.2 * vec();
     d.inertia_com = 0.1 * inertia();
     desc.dofs.push_back(d);
-    desc.inputs.push_back({std::string("u_").append(d.name), model::InputKind::kJoint, i, 1.0 + 0.5 * uni(rng), 20});
+    desc.inputs.push_back(
+        {std::string("u_").append(d.name), model::InputKind::kJoint, i, 1.0 + 0.5 * uni(rng), 20});
   }
   desc.frames.push_back({"tip", static_cast<int>(desc.dofs.size()) - 1, rot(), 0.2 * vec()});
   return desc;

@@ -13,7 +13,8 @@ namespace aimpc::model {
 
 // S^T(q) into data.actuation.
 const Eigen::MatrixXd& actuationMatrix(const RobotModel& model, RobotData& data, ConstVectorRef q);
-// S^T(q) u into data.actuation_force and its derivative d(S^T(q) u)/dq into data.dactuation_dq.
+// S^T(q) u into data.actuation_force; with_derivative adds d(S^T(q) u)/dq into
+// data.dactuation_dq and S^T(q) into data.actuation.
 void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef u,
                     bool with_derivative);
 

@@ -10,10 +10,10 @@
 namespace aimpc::model {
 
 struct EulerZyxTerms {
-  Eigen::Matrix3d rotation;               // R_WB
-  Eigen::Matrix3d rate_matrix;            // E_B
-  Eigen::Matrix3d drotation[3];           // dR_WB / d(psi, theta, phi)
-  Eigen::Matrix3d drate_matrix[3];        // dE_B / d(psi, theta, phi)
+  Eigen::Matrix3d rotation;         // R_WB
+  Eigen::Matrix3d rate_matrix;      // E_B
+  Eigen::Matrix3d drotation[3];     // dR_WB / d(psi, theta, phi)
+  Eigen::Matrix3d drate_matrix[3];  // dE_B / d(psi, theta, phi)
 };
 
 // Fills rotation and rate_matrix, and the derivatives when with_derivatives.

@@ -2,8 +2,8 @@
 // and its exact first derivatives (the state-space flow f(x, u) = [v; qddot] of eq. 3).
 // Derivatives from the identity ID(q, v, qddot) = S^T(q) u:
 //   dqddot/dq = M^-1 (d(S^T u)/dq - dID/dq),  dqddot/dv = -M^-1 dID/dv,  dqddot/du = M^-1 S^T.
-// q, v: size nv; u: size nu. Results in data.qdd [rad/s^2 | m/s^2], data.dqdd_dq (nv x nv),
-// data.dqdd_dv (nv x nv), data.dqdd_du (nv x nu). No allocation.
+// q, v: size nv; u: size nu. Results in data.qdd [rad/s^2 | m/s^2] and the views
+// data.dqdd_dq() (nv x nv), data.dqdd_dv() (nv x nv), data.dqdd_du() (nv x nu). No allocation.
 #pragma once
 
 #include "aimpc/model/robot_data.h"

@@ -28,7 +28,6 @@ FramePose framePose(const RobotModel& model, const RobotData& data, int frame);
 void frameJacobians(const RobotModel& model, const RobotData& data, int frame,
                     Eigen::Ref<Eigen::MatrixXd> jp, Eigen::Ref<Eigen::MatrixXd> jr);
 // Jdot v; requires forwardKinematics with v.
-FrameAcceleration frameBiasAcceleration(const RobotModel& model, const RobotData& data,
-                                        int frame);
+FrameAcceleration frameBiasAcceleration(const RobotModel& model, const RobotData& data, int frame);
 
 }  // namespace aimpc::model

@@ -3,7 +3,6 @@
 // algorithm allocates. Per-dof quantities are in the world frame at the world origin (spatial.h).
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <vector>
 
@@ -16,16 +15,16 @@ struct RobotData {
   explicit RobotData(const RobotModel& model);
 
   // --- kinematics (forwardKinematics) ---
-  std::vector<Eigen::Matrix3d> rotation;     // joint frame orientation R_WF
-  std::vector<Eigen::Vector3d> position;     // joint frame origin [m]
-  std::vector<Vector6d> motion_subspace;     // s_i: unit joint motion (axis) at O
-  std::vector<SpatialInertia> inertia;       // inertia attached to dof i, world frame at O
+  std::vector<Eigen::Matrix3d> rotation;  // joint frame orientation R_WF
+  std::vector<Eigen::Vector3d> position;  // joint frame origin [m]
+  std::vector<Vector6d> motion_subspace;  // s_i: unit joint motion (axis) at O
+  std::vector<SpatialInertia> inertia;    // inertia attached to dof i, world frame at O
   // --- velocities (forwardKinematics with v) ---
-  std::vector<Vector6d> velocity;            // V_i [rad/s; m/s]
-  std::vector<Vector6d> momentum;            // h_i = I_i V_i
+  std::vector<Vector6d> velocity;  // V_i [rad/s; m/s]
+  std::vector<Vector6d> momentum;  // h_i = I_i V_i
   // --- accelerations and forces (inverseDynamics and friends) ---
-  std::vector<Vector6d> acceleration;        // A_i, including -gravity at the root [rad/s^2; m/s^2]
-  std::vector<Vector6d> subtree_force;       // sum over the subtree of I A + V x* I V [N m; N]
+  std::vector<Vector6d> acceleration;   // A_i, including -gravity at the root [rad/s^2; m/s^2]
+  std::vector<Vector6d> subtree_force;  // sum over the subtree of I A + V x* I V [N m; N]
   // --- composite quantities over the subtree of dof i ---
   std::vector<SpatialInertia> subtree_inertia;
   std::vector<Vector6d> subtree_momentum;
@@ -34,19 +33,24 @@ struct RobotData {
   std::vector<Vector6d> psi, xi, gamma, delta, inertia_s, inertia_rate_s;
 
   // --- generalized results, sizes nv / nu ---
-  Eigen::VectorXd tau;          // inverse dynamics M a + n [N m]
-  Eigen::VectorXd bias;         // n(q, v) = C(q, v) v + g(q)
-  Eigen::VectorXd gravity_torque;  // g(q)
+  Eigen::VectorXd tau;                          // inverse dynamics M a + n [N m]
+  Eigen::VectorXd bias;                         // n(q, v) = C(q, v) v + g(q)
+  Eigen::VectorXd gravity_torque;               // g(q)
   Eigen::VectorXd coriolis_transpose_velocity;  // C(q, v)^T v
-  Eigen::MatrixXd mass_matrix;  // M(q), armature included (nv x nv)
-  Eigen::MatrixXd dtau_dq, dtau_dv;  // derivatives of inverse dynamics (nv x nv)
-  Eigen::MatrixXd actuation;    // S^T(q) (nv x nu)
-  Eigen::VectorXd actuation_force;  // S^T(q) u
-  Eigen::MatrixXd dactuation_dq;    // d(S^T(q) u)/dq (nv x nv)
-  Eigen::LLT<Eigen::MatrixXd> mass_llt;
-  Eigen::VectorXd qdd;          // forward dynamics result [rad/s^2]
-  Eigen::MatrixXd dqdd_dq, dqdd_dv, dqdd_du;
-  Eigen::MatrixXd rhs;          // scratch nv x (2 nv + nu)
+  Eigen::MatrixXd mass_matrix;                  // M(q), armature included (nv x nv)
+  Eigen::MatrixXd dtau_dq, dtau_dv;             // derivatives of inverse dynamics (nv x nv)
+  Eigen::MatrixXd actuation;                    // S^T(q) (nv x nu)
+  Eigen::VectorXd actuation_force;              // S^T(q) u
+  Eigen::MatrixXd dactuation_dq;                // d(S^T(q) u)/dq (nv x nv)
+  Eigen::MatrixXd mass_factor;           // lower Cholesky factor L of M = L L^T (forwardDynamics)
+  Eigen::VectorXd mass_factor_inv_diag;  // 1 / L(i, i)
+  Eigen::VectorXd qdd;                   // forward dynamics result [rad/s^2]
+  // [dqdd/dq, dqdd/dv, dqdd/du] (nv x (2 nv + nu)), row-major for the multi-column Cholesky
+  // solve; read it through the three views below.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rhs;
+  auto dqdd_dq() const { return rhs.leftCols(rotation.size()); }
+  auto dqdd_dv() const { return rhs.middleCols(rotation.size(), rotation.size()); }
+  auto dqdd_du() const { return rhs.rightCols(rhs.cols() - 2 * rotation.size()); }
 };
 
 }  // namespace aimpc::model

@@ -31,9 +31,9 @@ struct DofDescription {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                   // unit, in the joint frame
   double armature = 0.0;  // reflected rotor inertia added to M(i,i) [kg m^2 or kg]
   // Inertia rigidly attached to this joint frame, expressed in it.
-  double mass = 0.0;                                          // [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();              // [m]
-  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();      // about the COM [kg m^2]
+  double mass = 0.0;                                      // [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // [m]
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();  // about the COM [kg m^2]
   bool limited = false;
   double lower = 0.0, upper = 0.0;  // joint range [rad or m] when limited
 };
@@ -52,12 +52,12 @@ struct FrameDescription {
 // torque acts through the virtual-power map S^T(q) = J_phi(q)^T. The base orientation is given
 // by ZYX Euler angles (yaw, pitch, roll) of three hinges at the ball centre.
 struct OmniwheelDescription {
-  int dof_x = -1, dof_y = -1;                          // ball-centre slides (world x, y)
-  int dof_yaw = -1, dof_pitch = -1, dof_roll = -1;     // base hinges, ZYX order
-  double ball_radius = 0.0;                            // R_b [m]
-  double wheel_radius = 0.0;                           // r_w [m]
-  double zenith = 0.0;                                 // a [rad]
-  std::array<double, 3> azimuth{};                     // b_i [rad]
+  int dof_x = -1, dof_y = -1;                       // ball-centre slides (world x, y)
+  int dof_yaw = -1, dof_pitch = -1, dof_roll = -1;  // base hinges, ZYX order
+  double ball_radius = 0.0;                         // R_b [m]
+  double wheel_radius = 0.0;                        // r_w [m]
+  double zenith = 0.0;                              // a [rad]
+  std::array<double, 3> azimuth{};                  // b_i [rad]
 };
 
 enum class InputKind { kWheel, kJoint };

@@ -81,14 +81,24 @@ struct SpatialInertia {
 };
 
 // Time derivative of the world-frame inertia of a body moving with spatial velocity V:
-// dI/dt = V x* I - I V x, a symmetric 6x6 matrix.
+// dI/dt = V x* I - I V x = -(X + X^T), X = I [V x], a symmetric 6x6 matrix. With
+// I = [[I_O, [h]x], [-[h]x, m 1]] and [V x] = [[[w]x, 0], [[v]x, [w]x]]:
+// X = [[I_O [w]x + [h]x [v]x, [h]x [w]x], [-[h]x [w]x + m [v]x, m [w]x]].
 inline Matrix6d inertiaRate(const SpatialInertia& inertia, const Vector6d& V) {
-  Matrix6d vx;
-  const Eigen::Matrix3d wx = skew(V.head<3>());
-  vx << wx, Eigen::Matrix3d::Zero(), skew(V.tail<3>()), wx;
-  Matrix6d x;
-  x.noalias() = inertia.matrix() * vx;
-  return -(x + x.transpose());
+  const Eigen::Matrix3d wx = skew(V.head<3>()), vx = skew(V.tail<3>());
+  const Eigen::Matrix3d hx = skew(inertia.first_moment);
+  Eigen::Matrix3d x11, x12;
+  x11.noalias() = inertia.rotational * wx;
+  x11.noalias() += hx * vx;
+  x12.noalias() = hx * wx;
+  const Eigen::Matrix3d x21 = inertia.mass * vx - x12;
+  const Eigen::Matrix3d x22 = inertia.mass * wx;
+  Matrix6d b;
+  b.topLeftCorner<3, 3>() = -(x11 + x11.transpose());
+  b.topRightCorner<3, 3>() = -(x12 + x21.transpose());
+  b.bottomLeftCorner<3, 3>() = b.topRightCorner<3, 3>().transpose();
+  b.bottomRightCorner<3, 3>() = -(x22 + x22.transpose());
+  return b;
 }
 
 }  // namespace aimpc::model

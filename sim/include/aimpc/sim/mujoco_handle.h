@@ -37,8 +37,8 @@ MjDataPtr makeData(const mjModel* model);
 
 // Absolute paths of the shipped models (models/ in the source tree, or $AIMPC_MODELS_DIR).
 std::string modelsDirectory();
-std::string planningModelPath();   // models/planning/ballbot.xml
-std::string truthModelPath();      // models/truth/ballbot.xml
+std::string planningModelPath();  // models/planning/ballbot.xml
+std::string truthModelPath();     // models/truth/ballbot.xml
 
 // Names the first nonzero mjData warning ("" when none), e.g. "mjWARN_BADQACC (time 1.2 s)".
 std::string activeWarning(const mjData* data);
