@@ -73,7 +73,8 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
     mju_copy(d->ctrl, us[s].data(), nu);
   };
   // All methods are timed state by state, interleaved, so that they share machine conditions.
-  std::vector<double> fd_us, lin_us, mj_us, mj_fwd_us;
+  std::vector<double> fd_us, lin_us, mj_us, mj_fwd_us, own_fd_us;
+  Eigen::VectorXd qdd0(nv), xp(nx), up(nu);
   for (int s = 0; s < o.states; ++s) {
     fd_us.push_back(timePerCall(o.repeats, [&] {
       model::forwardDynamics(robot, data, xs[s].head(nv), xs[s].tail(nv), us[s]);
@@ -81,6 +82,19 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
     }));
     lin_us.push_back(timePerCall(o.repeats, [&] {
       model::stateSpaceJacobians(robot, data, xs[s], us[s], a, b);
+      sink += a(nv, 0);
+    }));
+    // The alternative to analytic derivatives: forward differences of our own dynamics.
+    own_fd_us.push_back(timePerCall(std::max(1, o.repeats / 5), [&] {
+      model::forwardDynamics(robot, data, xs[s].head(nv), xs[s].tail(nv), us[s]);
+      qdd0 = data.qdd;
+      for (int j = 0; j < nx + nu; ++j) {
+        xp = xs[s];
+        up = us[s];
+        if (j < nx) xp[j] += 1e-7; else up[j - nx] += 1e-7;
+        model::forwardDynamics(robot, data, xp.head(nv), xp.tail(nv), up);
+        (j < nx ? a.col(j) : b.col(j - nx)).tail(nv) = (data.qdd - qdd0) * 1e7;
+      }
       sink += a(nv, 0);
     }));
     mj_us.push_back(timePerCall(std::max(1, o.repeats / 5), [&] {
@@ -103,9 +117,10 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
       "{{\"benchmark\": \"dynamics\", \"model\": \"{}\", \"nq\": {}, \"nu\": {}, \"states\": {}, "
       "\"repeats\": {}, \"forward_dynamics_us_median\": {:.4f}, "
       "\"linearization_us_median\": {:.4f}, \"mujoco_forward_us_median\": {:.4f}, "
+      "\"own_forward_difference_linearization_us_median\": {:.4f}, "
       "\"mjd_transitionFD_us_median\": {:.4f}, \"speedup_linearization_vs_mjd_transitionFD\": "
       "{:.2f}, \"checksum\": {:.6g}}}",
-      path, nv, nu, o.states, o.repeats, fd, lin, mjf, mj, mj / lin, sink);
+      path, nv, nu, o.states, o.repeats, fd, lin, mjf, median(own_fd_us), mj, mj / lin, sink);
 }
 
 }  // namespace aimpc::apps
