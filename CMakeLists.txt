@@ -43,5 +43,7 @@ if(AIMPC_BUILD_TESTS)
 endif()
 
 add_subdirectory(model)
+add_subdirectory(ocp)
+add_subdirectory(solver)
 add_subdirectory(sim)
 add_subdirectory(apps)

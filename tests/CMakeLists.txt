@@ -11,4 +11,5 @@ function(aimpc_add_test name)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(solver)
 add_subdirectory(sim)

@@ -91,7 +91,10 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
       for (int j = 0; j < nx + nu; ++j) {
         xp = xs[s];
         up = us[s];
-        if (j < nx) xp[j] += 1e-7; else up[j - nx] += 1e-7;
+        if (j < nx)
+          xp[j] += 1e-7;
+        else
+          up[j - nx] += 1e-7;
         model::forwardDynamics(robot, data, xp.head(nv), xp.tail(nv), up);
         (j < nx ? a.col(j) : b.col(j - nx)).tail(nv) = (data.qdd - qdd0) * 1e7;
       }

@@ -1,0 +1,12 @@
+# aimpc::config: strict YAML settings. Reader with key paths, 1-based line numbers, range checks
+# and unknown-key detection; writer for the effective (defaults-applied) configuration.
+if(NOT TARGET yaml-cpp)
+  find_package(yaml-cpp REQUIRED)
+endif()
+
+add_library(aimpc_config
+  src/yaml_config.cpp
+  src/config_writer.cpp)
+target_include_directories(aimpc_config PUBLIC include)
+target_link_libraries(aimpc_config PUBLIC yaml-cpp)
+add_library(aimpc::config ALIAS aimpc_config)

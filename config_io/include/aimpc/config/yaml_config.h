@@ -1,0 +1,196 @@
+// Strict YAML settings: every value is read through a typed, range-checked accessor, every key in
+// the file must be read by someone, and every error names the file, the 1-based line and the full
+// key path of the offending entry.
+//
+// Usage:
+//   const YamlDocument doc = loadYamlFile("config/mpc.yaml");
+//   const YamlNode solver = doc.root().child("solver");
+//   const int iterations = solver.integer("max_iterations", 1, 1000);
+//   const double min_step = solver.child("line_search").numberOr("min_step", 1e-4, positive());
+//   for (const YamlNode& cost : doc.root().list("costs")) cost.number("weight", nonNegative());
+//   doc.finish();  // throws on the first key that nobody read
+//   log << effectiveYaml(doc);  // every value read, defaults applied
+//
+// Errors are ConfigError, what() = "<file>:<line>: <key.path>: <message>"; the line is left out
+// when unknown ("<file>: <key.path>: <message>") and the key path when empty (document level).
+// Key paths join map keys with '.' and list items with "[i]": "solver.line_search.min_step",
+// "costs[2].weight". Errors about a value carry the line of its key (of the element for sequence
+// elements), "missing key" the line of the enclosing map's key (none at the document root).
+//
+// Accepted input: one YAML document whose top level is a map (an empty file is an empty map).
+// Map keys must be unique, non-empty scalars without '.', '[' or ']'; nesting is limited to 64
+// levels. Numbers are decimal floats or integers ("1", "-2.5e-3", "+.5"); YAML's ".nan" / ".inf"
+// and "nan" / "inf" parse but are rejected as non-finite. Integers are decimal without a
+// fraction. Booleans are exactly "true" or "false". Strings are any scalar. A null value
+// ("key:" or "key: ~") is not a value of any type; the *Or readers treat only an absent key as
+// "use the default".
+//
+// Reading: each reader marks its key as used and records the value it returns (the default when
+// the key is absent) in the document's effective configuration, in the order read. has() marks
+// nothing. finish() walks the node's subtree in file order and throws "unknown key" on the first
+// key not read, adding "(did you mean 'x'?)" when a key this map was asked for is within edit
+// distance 2 (insert, delete, substitute, swap adjacent). Maps and lists are only descended into
+// when their key was read (child, optionalChild, list).
+//
+// YamlNode and YamlDocument are cheap handles sharing one document state (also kept alive by
+// nodes); they are not thread-safe. No units are implied: values are returned as written.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <climits>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "aimpc/config/config_writer.h"
+
+namespace aimpc::config {
+
+class ConfigError : public std::runtime_error {
+ public:
+  // line: 1-based, 0 = unknown. key_path: "" = the document itself.
+  ConfigError(std::string file, int line, std::string key_path, std::string message);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& keyPath() const { return key_path_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_path_;
+  std::string message_;
+};
+
+// Accepted interval of a number; infinite bounds mean "unbounded on that side".
+struct Range {
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+
+  bool contains(double x) const;
+  // "in [0, 1]", "in (0, 1]", "> 0", ">= 0", "< 5", "<= 5", or "finite" when unbounded.
+  std::string describe() const;
+};
+
+inline Range any() {
+  return {};
+}
+inline Range positive() {
+  return {.min = 0.0, .min_inclusive = false};
+}
+inline Range nonNegative() {
+  return {.min = 0.0};
+}
+inline Range atLeast(double min) {
+  return {.min = min};
+}
+inline Range greaterThan(double min) {
+  return {.min = min, .min_inclusive = false};
+}
+inline Range inRange(double min, double max) {  // closed interval [min, max]
+  return {.min = min, .max = max};
+}
+
+namespace detail {
+struct DocumentState;
+}
+
+// A YAML map at a known key path. All readers take a key of this map.
+class YamlNode {
+ public:
+  const std::string& file() const;
+  const std::string& keyPath() const { return path_; }  // "" for the document root
+  int line() const { return line_; }                    // 1-based line of its key, 0 = unknown
+
+  bool has(std::string_view key) const;
+
+  // Finite number in `range`. Errors: "missing key", "expected a number, got '<text>'" (or "got a
+  // map" / "a sequence" / "null"), "must be finite", "must be in [a, b], got <text>".
+  double number(std::string_view key, const Range& range = any()) const;
+  double numberOr(std::string_view key, double fallback, const Range& range = any()) const;
+  // Integer in [min, max]. Errors: "expected an integer, got '2.5'", "must be >= 1, got 0".
+  int integer(std::string_view key, int min = INT_MIN, int max = INT_MAX) const;
+  int integerOr(std::string_view key, int fallback, int min = INT_MIN, int max = INT_MAX) const;
+  // true / false. Error: "expected true or false, got 'yes'".
+  bool boolean(std::string_view key) const;
+  bool booleanOr(std::string_view key, bool fallback) const;
+  // Any scalar. Error: "expected a string, got a map".
+  std::string string(std::string_view key) const;
+  std::string stringOr(std::string_view key, std::string fallback) const;
+  // One of `options`. Error: "must be one of a, b, got 'c'".
+  std::string choice(std::string_view key, const std::vector<std::string>& options) const;
+  std::string choiceOr(std::string_view key, std::string fallback,
+                       const std::vector<std::string>& options) const;
+  // Sequence of numbers, each in `range`; size < 0 accepts any length. Errors: "expected a
+  // sequence, got ...", "expected 3 numbers, got 2", element errors at "key[i]".
+  std::vector<double> numbers(std::string_view key, int size = -1,
+                              const Range& range = any()) const;
+  std::vector<double> numbersOr(std::string_view key, std::vector<double> fallback, int size = -1,
+                                const Range& range = any()) const;
+  // Sequence of scalars; size < 0 accepts any length.
+  std::vector<std::string> strings(std::string_view key, int size = -1) const;
+
+  // The map at `key`. Error: "expected a map, got ...".
+  YamlNode child(std::string_view key) const;
+  // The map at `key`, or an empty map when absent (its readers then return their defaults).
+  YamlNode optionalChild(std::string_view key) const;
+  // The sequence of maps at `key`; item i has key path "key[i]". An absent key is an error.
+  std::vector<YamlNode> list(std::string_view key) const;
+
+  // Throws ConfigError on the first key (in file order) of this subtree that was not read.
+  void finish() const;
+  // Throws ConfigError(message) at `key` (its line when present), e.g. for cross-field checks;
+  // an empty key blames this node itself.
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+
+ private:
+  friend class YamlDocument;
+  using Entry = std::pair<YAML::Node, YAML::Node>;  // key node, value node
+
+  YamlNode(std::shared_ptr<detail::DocumentState> state, YAML::Node map, std::string path,
+           int line);
+  std::optional<Entry> find(std::string_view key) const;    // marks the key requested
+  std::optional<Entry> lookup(std::string_view key) const;  // find, and mark it used if present
+  Entry require(std::string_view key) const;                // lookup or "missing key"
+  std::string pathOf(std::string_view key) const;
+
+  std::shared_ptr<detail::DocumentState> state_;
+  YAML::Node map_;
+  std::string path_;
+  int line_ = 0;
+};
+
+// A loaded settings file: its root map plus the record of what was read.
+class YamlDocument {
+ public:
+  YamlNode root() const;
+  const std::string& file() const;
+  void finish() const { root().finish(); }
+  // Every value read so far, defaults applied, nested as in the file.
+  const ConfigWriter& effective() const;
+
+ private:
+  friend YamlDocument loadYamlString(const std::string& text, const std::string& file_name);
+  explicit YamlDocument(std::shared_ptr<detail::DocumentState> state);
+  std::shared_ptr<detail::DocumentState> state_;
+};
+
+// Errors: "<path>: cannot open file", "<path>:<line>: invalid YAML: <parser message>", and the
+// structural checks above ("duplicate key (first at line 3)", "expected a map at the top level").
+YamlDocument loadYamlFile(const std::string& path);
+// As loadYamlFile, with `file_name` used in error messages.
+YamlDocument loadYamlString(const std::string& text, const std::string& file_name);
+
+// The effective configuration as YAML text (doc.effective().toYaml()).
+std::string effectiveYaml(const YamlDocument& doc);
+
+}  // namespace aimpc::config

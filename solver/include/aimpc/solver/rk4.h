@@ -1,0 +1,29 @@
+// Classical Runge-Kutta (RK4) step of xdot = f(t, x, u) with u held over the step (zero-order
+// hold), and its exact derivatives: the discrete Jacobians are those of this very step
+// (chain rule through the four stages), so the LQ model of the SLQ solver is consistent with
+// its rollout:
+//   k1 = f(x), k2 = f(x + h/2 k1), k3 = f(x + h/2 k2), k4 = f(x + h k3),
+//   x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4),
+//   dk2/dx = A2 (I + h/2 dk1/dx), dk2/du = A2 h/2 dk1/du + B2, ... (A_i, B_i at stage i).
+// h [s] > 0. Workspace preallocated for (nx, nu); no allocation per step.
+#pragma once
+
+#include "aimpc/ocp/dynamics.h"
+
+namespace aimpc::solver {
+
+struct Rk4Workspace {
+  Rk4Workspace(int nx, int nu);
+  Eigen::VectorXd k1, k2, k3, k4, xs;
+  Eigen::MatrixXd a, b, dkx, dku, dkx_prev, dku_prev, tmp_x, tmp_u;
+};
+
+// x_next = x + h/6 (...). Returns false when f fails or the result is not finite.
+bool rk4Step(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
+             ocp::ConstVectorRef u, double h, Rk4Workspace& w, ocp::VectorRef x_next);
+// The same step and its Jacobians ad = dx_next/dx (nx x nx), bd = dx_next/du (nx x nu).
+bool rk4StepDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                        ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, Rk4Workspace& w,
+                        ocp::VectorRef x_next, ocp::MatrixRef ad, ocp::MatrixRef bd);
+
+}  // namespace aimpc::solver

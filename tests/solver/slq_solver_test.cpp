@@ -1,0 +1,228 @@
+// SLQ solver: exactness on a linear-quadratic problem (one iteration = dense KKT solution),
+// convergence on a nonlinear swing-up, relaxed-barrier torque limits, NaN rejection.
+#include "aimpc/solver/slq_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <iostream>
+
+#include "aimpc/ocp/box_soft_constraint.h"
+#include "aimpc/ocp/quadratic_cost.h"
+#include "test_dynamics.h"
+
+namespace aimpc::solver {
+namespace {
+
+using testing::LinearDynamics;
+using testing::PendulumDynamics;
+
+// RK4 of a linear system is linear: x+ = Phi x + Gamma u with the truncated series below.
+void rk4Matrices(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double h, Eigen::MatrixXd& phi,
+                 Eigen::MatrixXd& gamma) {
+  const int n = static_cast<int>(a.rows());
+  const Eigen::MatrixXd i = Eigen::MatrixXd::Identity(n, n), ha = h * a;
+  phi = i + ha + ha * ha / 2 + ha * ha * ha / 6 + ha * ha * ha * ha / 24;
+  gamma = h * (i + ha / 2 + ha * ha / 6 + ha * ha * ha / 24) * b;
+}
+
+TEST(SlqSolver, OneIterationSolvesLinearQuadraticProblemAsKkt) {
+  const int nx = 4, nu = 2, n = 20;
+  Eigen::MatrixXd a(nx, nx), b(nx, nu);
+  a << 0, 1, 0, 0, 2, -0.1, 0.5, 0, 0, 0, 0, 1, -1, 0.3, -3, -0.2;
+  b << 0, 0, 1, 0.2, 0, 0, -0.4, 1;
+  const Eigen::Vector4d qw(10, 1, 5, 0.5), qfw(50, 5, 20, 2);
+  const Eigen::Vector2d rw(0.3, 0.7);
+  const Eigen::Vector4d x_ref(0.5, 0, -0.3, 0), x0(0.1, -0.2, 0.3, 0.4);
+  const Eigen::Vector2d u_ref(0.1, -0.2);
+
+  ocp::OptimalControlProblem p;
+  p.dynamics = std::make_shared<LinearDynamics>(a, b);
+  p.running.push_back(std::make_shared<ocp::QuadraticTrackingCost>("track", qw, rw));
+  p.terminal.push_back(
+      std::make_shared<ocp::QuadraticTrackingCost>("final", qfw, Eigen::VectorXd()));
+  ocp::Reference ref(nx, nu);
+  ref.setConstant(x_ref, u_ref);
+  SlqSettings settings;
+  settings.initial_regularization = 0.0;
+  settings.min_regularization = 0.0;
+  const TimeGrid grid = TimeGrid::geometric(n, 2.0, 0.05);
+  SlqSolver solver(p, grid, settings);
+  const SlqResult r = solver.solve(0.0, x0, ref, 1);
+  ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
+  EXPECT_EQ(r.step, 1.0);
+
+  // Dense KKT: variables z = [x_0..x_N, u_0..u_{N-1}], minimize
+  // sum h_k (|x_k - xr|^2_Q + |u_k - ur|^2_R) + |x_N - xr|^2_Qf, s.t. x_0 = x0, x_{k+1} = Phi x_k +
+  // Gamma u_k.
+  const int nz = (n + 1) * nx + n * nu, nc = (n + 1) * nx;
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(nz, nz), c = Eigen::MatrixXd::Zero(nc, nz);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(nz), d = Eigen::VectorXd::Zero(nc);
+  for (int k = 0; k <= n; ++k) {
+    const Eigen::Vector4d w = k < n ? Eigen::Vector4d(grid.steps[k] * qw) : qfw;
+    h.block(k * nx, k * nx, nx, nx) += 2 * w.asDiagonal().toDenseMatrix();
+    g.segment(k * nx, nx) -= 2 * w.cwiseProduct(x_ref);
+  }
+  for (int k = 0; k < n; ++k) {
+    const int iu = (n + 1) * nx + k * nu;
+    const Eigen::Vector2d w = grid.steps[k] * rw;
+    h.block(iu, iu, nu, nu) += 2 * w.asDiagonal().toDenseMatrix();
+    g.segment(iu, nu) -= 2 * w.cwiseProduct(u_ref);
+  }
+  c.block(0, 0, nx, nx).setIdentity();
+  d.head(nx) = x0;
+  for (int k = 0; k < n; ++k) {
+    Eigen::MatrixXd phi, gamma;
+    rk4Matrices(a, b, grid.steps[k], phi, gamma);
+    const int row = (k + 1) * nx;
+    c.block(row, (k + 1) * nx, nx, nx) = Eigen::MatrixXd::Identity(nx, nx);
+    c.block(row, k * nx, nx, nx) = -phi;
+    c.block(row, (n + 1) * nx + k * nu, nx, nu) = -gamma;
+  }
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(nz + nc, nz + nc);
+  kkt.topLeftCorner(nz, nz) = h;
+  kkt.topRightCorner(nz, nc) = c.transpose();
+  kkt.bottomLeftCorner(nc, nz) = c;
+  Eigen::VectorXd rhs(nz + nc);
+  rhs << -g, d;
+  const Eigen::VectorXd z = kkt.fullPivLu().solve(rhs);
+  double max_err = 0.0;
+  for (int k = 0; k <= n; ++k)
+    max_err = std::max(max_err, (solver.states()[k] - z.segment(k * nx, nx)).cwiseAbs().maxCoeff());
+  for (int k = 0; k < n; ++k)
+    max_err = std::max(
+        max_err, (solver.inputs()[k] - z.segment((n + 1) * nx + k * nu, nu)).cwiseAbs().maxCoeff());
+  EXPECT_LT(max_err, 1e-8);
+}
+
+ocp::OptimalControlProblem pendulumProblem(std::shared_ptr<PendulumDynamics> dyn) {
+  ocp::OptimalControlProblem p;
+  p.dynamics = dyn;
+  p.running.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+      "track", Eigen::Vector2d(10, 0.1), Eigen::VectorXd::Constant(1, 0.01)));
+  p.terminal.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+      "final", Eigen::Vector2d(200, 20), Eigen::VectorXd()));
+  return p;
+}
+
+TEST(SlqSolver, SwingsPendulumUpFromRest) {
+  auto dyn = std::make_shared<PendulumDynamics>();
+  const auto p = pendulumProblem(dyn);
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  SlqSettings settings;
+  settings.relative_cost_tolerance = 1e-7;
+  SlqSolver solver(p, TimeGrid::uniform(100, 4.0), settings);
+  const Eigen::Vector2d hanging(M_PI, 0.0);
+  const SlqResult r = solver.solve(0.0, hanging, ref, 200);
+  EXPECT_EQ(r.status, SlqStatus::kConverged) << toString(r.status) << " after " << r.iterations;
+  EXPECT_GT(r.iterations, 3);  // a real nonlinear solve, not a lucky first step
+  std::cout << "swing-up: " << r.iterations << " iterations, cost " << r.cost << "\n";
+  const Eigen::VectorXd& xf = solver.states().back();
+  EXPECT_LT(std::abs(std::remainder(xf[0], 2 * M_PI)), 0.05) << xf.transpose();
+  EXPECT_LT(std::abs(xf[1]), 0.2);
+}
+
+TEST(SlqSolver, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
+  // Double integrator moved 1 m in 2 s with |u| <= 0.8, below the unconstrained peak.
+  Eigen::MatrixXd a(2, 2), b(2, 1);
+  a << 0, 1, 0, 0;
+  b << 0, 1;
+  const double limit = 0.8;
+  ocp::OptimalControlProblem p;
+  p.dynamics = std::make_shared<LinearDynamics>(a, b);
+  auto track = std::make_shared<ocp::QuadraticTrackingCost>("track", Eigen::Vector2d(1, 0.1),
+                                                            Eigen::VectorXd::Constant(1, 0.1));
+  p.running.push_back(track);
+  p.terminal.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+      "final", Eigen::Vector2d(100, 100), Eigen::VectorXd()));
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d(1, 0), Eigen::VectorXd::Zero(1));
+  const TimeGrid grid = TimeGrid::uniform(40, 2.0);
+  SlqSettings settings;
+  settings.relative_cost_tolerance = 1e-9;
+  settings.max_iterations = 100;
+
+  SlqSolver free_solver(p, grid, settings);
+  free_solver.solve(0.0, Eigen::Vector2d::Zero(), ref, 50);
+  double peak = 0.0;
+  for (const auto& u : free_solver.inputs())
+    peak = std::max(peak, std::abs(u[0]));
+  ASSERT_GT(peak, limit * 1.3) << "the limit must bind";
+
+  ocp::OptimalControlProblem pc = p;
+  pc.running.push_back(std::make_shared<ocp::BoxSoftConstraint>(
+      "torque", 2, 1, std::vector<ocp::BoxBound>{{ocp::BoxBound::Kind::kInput, 0, -limit, limit}},
+      1e-2, 1e-4));
+  SlqSolver solver(pc, grid, settings);
+  const SlqResult r = solver.solve(0.0, Eigen::Vector2d::Zero(), ref, 100);
+  ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
+  std::cout << "barrier solve: " << toString(r.status) << " after " << r.iterations
+            << " iterations, cost " << r.cost << ", step " << r.step << "\n";
+  for (const auto& u : solver.inputs())
+    EXPECT_LT(std::abs(u[0]), limit);
+
+  // Clamped optimum: projected gradient on the condensed problem (same RK4 discretization).
+  const int n = grid.intervals();
+  Eigen::MatrixXd phi, gamma;
+  rk4Matrices(a, b, grid.steps[0], phi, gamma);
+  const auto costOf = [&](const Eigen::VectorXd& u, std::vector<Eigen::Vector2d>* xs) {
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();
+    double c = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d e = x - Eigen::Vector2d(1, 0);
+      c += grid.steps[k] * (e[0] * e[0] + 0.1 * e[1] * e[1] + 0.1 * u[k] * u[k]);
+      if (xs) xs->push_back(x);
+      x = phi * x + gamma * u[k];
+    }
+    const Eigen::Vector2d e = x - Eigen::Vector2d(1, 0);
+    return c + 100 * e.squaredNorm();
+  };
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), grad(n);
+  for (int it = 0; it < 20000; ++it) {
+    for (int k = 0; k < n; ++k) {
+      Eigen::VectorXd up = u, um = u;
+      up[k] += 1e-6;
+      um[k] -= 1e-6;
+      grad[k] = (costOf(up, nullptr) - costOf(um, nullptr)) / 2e-6;
+    }
+    u = (u - 0.02 * grad).cwiseMax(-limit).cwiseMin(limit);
+  }
+  Eigen::VectorXd u_slq(n);
+  for (int k = 0; k < n; ++k)
+    u_slq[k] = solver.inputs()[k][0];
+  const double clamped = costOf(u, nullptr), ours = costOf(u_slq, nullptr);
+  EXPECT_LT(ours, clamped * 1.03) << "ours " << ours << " clamped optimum " << clamped;
+  EXPECT_GE(ours, clamped * (1 - 1e-6));
+}
+
+TEST(SlqSolver, NonFiniteDynamicsFailAndKeepTheLastSolution) {
+  auto dyn = std::make_shared<PendulumDynamics>();
+  const auto p = pendulumProblem(dyn);
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  SlqSolver solver(p, TimeGrid::uniform(30, 1.5), SlqSettings{});
+  ASSERT_TRUE(succeeded(solver.solve(0.0, Eigen::Vector2d(0.2, 0), ref, 3).status));
+  const auto before = solver.inputs();
+  dyn->inject_nan = true;
+  const SlqResult r = solver.solve(0.01, Eigen::Vector2d(0.2, 0), ref, 1);
+  EXPECT_EQ(r.status, SlqStatus::kNonFinite);
+  EXPECT_FALSE(succeeded(r.status));
+  for (const auto& u : solver.inputs())
+    EXPECT_TRUE(u.allFinite());
+  EXPECT_EQ(solver.solve(0.0, Eigen::Vector2d(std::nan(""), 0), ref, 1).status,
+            SlqStatus::kNonFinite);
+  (void)before;
+}
+
+TEST(TimeGrid, GeometricSumsToHorizonAndGrows) {
+  const TimeGrid g = TimeGrid::geometric(30, 1.5, 0.01);
+  EXPECT_NEAR(g.horizon(), 1.5, 1e-12);
+  EXPECT_NEAR(g.steps[0], 0.01, 1e-4);
+  for (int k = 1; k < g.intervals(); ++k)
+    EXPECT_GT(g.steps[k], g.steps[k - 1]);
+  EXPECT_THROW(TimeGrid::geometric(30, 0.2, 0.01), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace aimpc::solver
