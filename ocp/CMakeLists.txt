@@ -6,7 +6,8 @@ add_library(aimpc_ocp
   src/end_effector_pose_cost.cpp
   src/relaxed_barrier.cpp
   src/box_soft_constraint.cpp
-  src/problem.cpp)
+  src/problem.cpp
+  src/robot_problem.cpp)
 target_include_directories(aimpc_ocp PUBLIC include)
 target_link_libraries(aimpc_ocp PUBLIC aimpc::model)
 add_library(aimpc::ocp ALIAS aimpc_ocp)

@@ -11,5 +11,7 @@ function(aimpc_add_test name)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(config_io)
 add_subdirectory(solver)
+add_subdirectory(mpc)
 add_subdirectory(sim)

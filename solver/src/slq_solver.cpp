@@ -169,7 +169,7 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
   for (int k = 0; k < n_; ++k) {
     ut_[k] = u_[k];
     if (alpha != 0.0) ut_[k] += alpha * l_[k];
-    if (has_solution_) ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
+    ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
     if (!rk4Step(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k], grid_.steps[k], w.rk4,
                  xt_[k + 1]))
@@ -263,11 +263,22 @@ SlqResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Referen
     return result;
   }
   if (!has_solution_) {
+    // Cold start: around the guess x_k = x0, u_k = u_ref(t_k) compute the Riccati gains once, so
+    // that the first rollout is stabilized by feedback (an unstable robot rolled out with
+    // open-loop inputs falls over and its linearization is useless).
     setTimes(t0);
+    for (int k = 0; k <= n_; ++k)
+      x_[k] = x0;
     for (int k = 0; k < n_; ++k) {
       ref.input(t_[k], u_[k]);
       k_[k].setZero();
     }
+    double unused = 0.0;
+    if (!linearize(ref) || !backwardPass(unused))
+      for (auto& gain : k_)
+        gain.setZero();
+    mu_ = settings_.initial_regularization;
+    has_solution_ = true;
   } else if (t0 > t_[0]) {
     shiftTo(t0);
   } else if (t0 < t_[0]) {
@@ -285,7 +296,6 @@ SlqResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Referen
   }
   std::swap(x_, xt_);
   std::swap(u_, ut_);
-  has_solution_ = true;
   result.cost = cost;
   result.status = SlqStatus::kIterationLimit;
   for (int it = 0; it < iterations; ++it) {
@@ -333,6 +343,7 @@ SlqResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Referen
     if (accepted == 0.0) {
       result.status = SlqStatus::kNoDescent;
       result.step = 0.0;
+      mu_ = settings_.initial_regularization;
       return result;
     }
     std::swap(x_, xt_);

@@ -89,3 +89,15 @@ TEST(PlanningModel, GripperReachesHandleHeightInsideJointRanges) {
 
 }  // namespace
 }  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+TEST(PlanningModel, ArmlessBaseModelHasTenStatesAndThreeWheels) {
+  const MjModelPtr m = loadModel(modelsDirectory() + "/planning/ballbot_base.xml");
+  const model::RobotModel robot = buildRobotModel(m.get(), RobotModelOptions{{}});
+  EXPECT_EQ(robot.nx(), 10);
+  EXPECT_EQ(robot.nu(), 3);
+  EXPECT_NEAR(robot.totalMass(), 2.65 + 18.66, 1e-12);
+}
+}  // namespace
+}  // namespace aimpc::sim

@@ -1,0 +1,51 @@
+// Receding-horizon MPC over the SLQ solver (paper section II): every update takes the measured
+// (t, x) and the current references, warm-starts from the previous solution shifted in time,
+// runs `iterations_per_update` SLQ iterations (default 1, as the paper) and, when the solve
+// succeeded, publishes a new Policy. A failed update (non-finite values, no descent from a
+// cold start, regularization limit) publishes nothing: the last good policy stays in force.
+// Model parameters that change between updates are set on the problem's dynamics before
+// update(); nothing is rebuilt. No allocation per update after the first one.
+#pragma once
+
+#include "aimpc/mpc/policy.h"
+#include "aimpc/ocp/problem.h"
+#include "aimpc/solver/slq_solver.h"
+
+namespace aimpc::mpc {
+
+struct MpcSettings {
+  solver::TimeGrid grid = solver::TimeGrid::geometric(30, 1.5, 0.01);
+  solver::SlqSettings slq;
+  int iterations_per_update = 1;
+};
+
+struct MpcUpdate {
+  solver::SlqResult solve;
+  bool published = false;
+};
+
+class Mpc {
+ public:
+  Mpc(const ocp::OptimalControlProblem& problem, MpcSettings settings);
+  MpcUpdate update(double t, ocp::ConstVectorRef x, const ocp::Reference& ref);
+  // The last published policy (empty before the first success).
+  const Policy& policy() const { return policy_; }
+  // Forget the warm start (the next update solves from the reference inputs).
+  void reset() { solver_.reset(); }
+  const solver::SlqSolver& solver() const { return solver_; }
+  const MpcSettings& settings() const { return settings_; }
+  long updates() const { return updates_; }
+  long failures() const { return failures_; }
+
+ private:
+  void publish();
+  MpcSettings settings_;
+  solver::SlqSolver solver_;
+  Policy policy_;
+  long updates_ = 0, failures_ = 0;
+};
+
+// Copies the solver's solution into a policy (same sizes: no allocation).
+void copySolution(const solver::SlqSolver& solver, Policy& policy);
+
+}  // namespace aimpc::mpc

@@ -1,0 +1,29 @@
+#include "aimpc/mpc/mpc.h"
+
+namespace aimpc::mpc {
+
+void copySolution(const solver::SlqSolver& s, Policy& p) {
+  p.times = s.times();
+  p.x = s.states();
+  p.u = s.inputs();
+  p.gains = s.gains();
+}
+
+Mpc::Mpc(const ocp::OptimalControlProblem& problem, MpcSettings settings)
+    : settings_(std::move(settings)), solver_(problem, settings_.grid, settings_.slq) {}
+
+MpcUpdate Mpc::update(double t, ocp::ConstVectorRef x, const ocp::Reference& ref) {
+  MpcUpdate out;
+  out.solve = solver_.solve(t, x, ref, settings_.iterations_per_update);
+  ++updates_;
+  if (solver::succeeded(out.solve.status) && solver_.hasSolution()) {
+    copySolution(solver_, policy_);
+    policy_.update_index = updates_ - 1;
+    out.published = true;
+  } else {
+    ++failures_;
+  }
+  return out;
+}
+
+}  // namespace aimpc::mpc

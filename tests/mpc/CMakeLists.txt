@@ -1,0 +1,2 @@
+aimpc_add_test(mpc_ballbot_closed_loop_test SOURCES ballbot_closed_loop_test.cpp
+  LIBS aimpc::mpc aimpc::sim)
