@@ -1,5 +1,6 @@
 // aimpc: adaptive interaction MPC for mobile manipulators. Command-line entry point.
 //   aimpc bench dynamics [--states N] [--repeats N] [--seed N] [--model FILE]
+//   aimpc bench mpc [--problem ballbot-manipulator|ballbot-base] [--updates N] ...
 // Exit codes: 0 success, 1 task failure, 2 bad input.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -7,6 +8,7 @@
 #include <exception>
 
 #include "bench_dynamics.h"
+#include "bench_mpc.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"aimpc: adaptive interaction MPC for mobile manipulators"};
@@ -25,6 +27,19 @@ int main(int argc, char** argv) {
   bench_dyn->add_option("--model", dyn.model_path, "planning MJCF (default: shipped model)")
       ->check(CLI::ExistingFile);
 
+  aimpc::apps::BenchMpcOptions mpc;
+  auto* bench_mpc = bench->add_subcommand(
+      "mpc", "MPC update time on the ballbot in closed loop with its planning model");
+  bench_mpc->add_option("--problem", mpc.problem, "ballbot-manipulator | ballbot-base")
+      ->check(CLI::IsMember({"ballbot-manipulator", "ballbot-base"}));
+  bench_mpc->add_option("--updates", mpc.updates, "MPC updates (5 ms apart)")
+      ->check(CLI::Range(10, 1000000));
+  bench_mpc->add_option("--intervals", mpc.intervals, "horizon grid intervals")
+      ->check(CLI::Range(2, 10000));
+  bench_mpc->add_option("--first-step", mpc.first_step, "first grid interval [s]")
+      ->check(CLI::Range(1e-4, 1.0));
+  bench_mpc->add_option("--horizon", mpc.horizon, "horizon [s]")->check(CLI::Range(0.01, 100.0));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +48,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));
+    if (bench_mpc->parsed()) fmt::print("{}\n", aimpc::apps::benchMpc(mpc));
   } catch (const std::exception& e) {
     fmt::print(stderr, "aimpc: error: {}\n", e.what());
     return 2;

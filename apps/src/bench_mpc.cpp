@@ -1,0 +1,137 @@
+#include "bench_mpc.h"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "aimpc/mpc/mpc.h"
+#include "aimpc/ocp/robot_problem.h"
+#include "aimpc/sim/mujoco_handle.h"
+#include "aimpc/sim/robot_model_builder.h"
+#include "aimpc/solver/rk4.h"
+
+namespace aimpc::apps {
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const size_t i = static_cast<size_t>(idx);
+  const double w = idx - i;
+  return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
+}
+
+struct RunStats {
+  std::vector<double> total, rollout, linearization, backward, line_search;
+  double max_tilt_deg = 0.0, max_tracking_error = 0.0;
+  long failures = 0;
+};
+
+RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, int threads) {
+  const auto problem = ocp::makeRobotProblem(robot, ocp::defaultRobotProblemSettings(robot));
+  mpc::MpcSettings settings;
+  settings.grid = solver::TimeGrid::geometric(o.intervals, o.horizon, o.first_step);
+  settings.slq.threads = threads;
+  mpc::Mpc mpc(problem, settings);
+  const int nv = robot.nv(), nx = robot.nx(), nu = robot.nu();
+  const auto& w = robot.omniwheels();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(nx), u(nu), xn(nx);
+  const int pitch_dof = robot.dofIndex("shoulder_pitch"), elbow_dof = robot.dofIndex("elbow");
+  if (pitch_dof >= 0) x[pitch_dof] = 0.3;
+  if (elbow_dof >= 0) x[elbow_dof] = 0.6;
+  const Eigen::VectorXd x_home = x;
+  ocp::Reference ref(nx, nu);
+  std::vector<double> times(4);
+  std::vector<Eigen::VectorXd> states(4, x_home), inputs(4, Eigen::VectorXd::Zero(nu));
+  const double radius = 0.5, omega = 2 * M_PI / 8.0;
+  auto plant = problem.dynamics->createData();
+  solver::Rk4Workspace rk4(nx, nu);
+  RunStats s;
+  const double dt = 0.001;
+  for (int update = 0; update < o.updates; ++update) {
+    const double t = 0.005 * update;
+    for (int i = 0; i < 4; ++i) {
+      const double ti = t + 0.5 * i;
+      times[i] = ti;
+      states[i] = x_home;
+      states[i][w.dof_x] = radius * std::sin(omega * ti);
+      states[i][w.dof_y] = radius * (1 - std::cos(omega * ti));
+      states[i][nv + w.dof_x] = radius * omega * std::cos(omega * ti);
+      states[i][nv + w.dof_y] = radius * omega * std::sin(omega * ti);
+    }
+    ref.setStateInput(times, states, inputs);
+    const auto start = std::chrono::steady_clock::now();
+    const mpc::MpcUpdate up = mpc.update(t, x, ref);
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    if (!up.published) ++s.failures;
+    s.total.push_back(us);
+    s.rollout.push_back(up.solve.timings.rollout);
+    s.linearization.push_back(up.solve.timings.linearization);
+    s.backward.push_back(up.solve.timings.backward_pass);
+    s.line_search.push_back(up.solve.timings.line_search);
+    for (int k = 0; k < 5; ++k) {
+      const double tk = t + k * dt;
+      if (!mpc.policy().evaluate(tk, x, u)) throw std::runtime_error("policy evaluation failed");
+      for (int i = 0; i < nu; ++i)
+        u[i] = std::clamp(u[i], -robot.input(i).limit, robot.input(i).limit);
+      if (!solver::rk4Step(*problem.dynamics, *plant, tk, x, u, dt, rk4, xn))
+        throw std::runtime_error("plant integration failed");
+      x = xn;
+    }
+    s.max_tilt_deg = std::max({s.max_tilt_deg, std::abs(x[w.dof_pitch]) * 180 / M_PI,
+                               std::abs(x[w.dof_roll]) * 180 / M_PI});
+    if (update >= o.updates / 2) {  // after the start-up transient
+      const double tx = radius * std::sin(omega * (t + 0.005)),
+                   ty = radius * (1 - std::cos(omega * (t + 0.005)));
+      s.max_tracking_error =
+          std::max(s.max_tracking_error, std::hypot(x[w.dof_x] - tx, x[w.dof_y] - ty));
+    }
+  }
+  return s;
+}
+
+std::string statsJson(const RunStats& s) {
+  const auto med = [](const std::vector<double>& v) { return percentile(v, 0.5); };
+  return fmt::format(
+      "{{\"update_us\": {{\"p50\": {:.1f}, \"p99\": {:.1f}, \"max\": {:.1f}}}, "
+      "\"split_us_median\": {{\"rollout\": {:.1f}, \"linearization\": {:.1f}, "
+      "\"backward_pass\": {:.1f}, \"line_search\": {:.1f}}}, \"failures\": {}, "
+      "\"max_tilt_deg\": {:.3f}, \"max_tracking_error_m\": {:.4f}}}",
+      med(s.total), percentile(s.total, 0.99), *std::max_element(s.total.begin(), s.total.end()),
+      med(s.rollout), med(s.linearization), med(s.backward), med(s.line_search), s.failures,
+      s.max_tilt_deg, s.max_tracking_error);
+}
+
+}  // namespace
+
+std::string benchMpc(const BenchMpcOptions& o) {
+  std::string file;
+  if (o.problem == "ballbot-manipulator")
+    file = sim::planningModelPath();
+  else if (o.problem == "ballbot-base")
+    file = sim::modelsDirectory() + "/planning/ballbot_base.xml";
+  else
+    throw std::invalid_argument("--problem must be ballbot-manipulator or ballbot-base, got '" +
+                                o.problem + "'");
+  const sim::MjModelPtr m = sim::loadModel(file);
+  const model::RobotModel robot = sim::buildRobotModel(
+      m.get(),
+      sim::RobotModelOptions{o.problem == "ballbot-base" ? std::vector<std::string>{}
+                                                         : std::vector<std::string>{"grasp"}});
+  const solver::TimeGrid grid = solver::TimeGrid::geometric(o.intervals, o.horizon, o.first_step);
+  const RunStats one = run(robot, o, 1);
+  const RunStats two = run(robot, o, 2);
+  return fmt::format(
+      "{{\"benchmark\": \"mpc\", \"problem\": \"{}\", \"nx\": {}, \"nu\": {}, \"horizon_s\": {}, "
+      "\"intervals\": {}, \"first_step_s\": {:.4f}, \"last_step_s\": {:.4f}, "
+      "\"mpc_period_s\": 0.005, \"updates\": {}, \"iterations_per_update\": 1, "
+      "\"one_thread\": {}, \"two_threads\": {}}}",
+      o.problem, robot.nx(), robot.nu(), o.horizon, o.intervals, grid.steps.front(),
+      grid.steps.back(), o.updates, statsJson(one), statsJson(two));
+}
+
+}  // namespace aimpc::apps

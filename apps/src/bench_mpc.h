@@ -1,0 +1,23 @@
+// `aimpc bench mpc`: MPC update timing on the ballbot manipulator (16 states, 6 inputs) or the
+// arm-less ballbot (`--problem ballbot-base`, 10 states, 3 wheels, Q = 10 diag(10, 10, 40, 0,
+// 0, 4, 4, 4, 2, 2), R = 2 I) in closed loop with the planning model as the plant (RK4, 1 ms),
+// an MPC update every 5 ms along a moving reference (the base on a 0.5 m circle in 8 s).
+// Per-update wall time p50/p99/max and the split (rollout, linearization, backward pass, line
+// search), with 1 and 2 threads, printed as one JSON object.
+#pragma once
+
+#include <string>
+
+namespace aimpc::apps {
+
+struct BenchMpcOptions {
+  std::string problem = "ballbot-manipulator";  // or "ballbot-base"
+  int updates = 600;
+  int intervals = 30;
+  double first_step = 0.01;  // [s]
+  double horizon = 1.5;      // [s]
+};
+
+std::string benchMpc(const BenchMpcOptions& options);
+
+}  // namespace aimpc::apps

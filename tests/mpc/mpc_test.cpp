@@ -1,0 +1,181 @@
+// Receding-horizon behaviour: warm start, failure handling, policy evaluation and hand-over,
+// the threaded runner, and no allocation per update.
+#include "aimpc/mpc/mpc.h"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "aimpc/mpc/mpc_thread.h"
+#include "aimpc/mpc/policy_exchange.h"
+#include "aimpc/ocp/quadratic_cost.h"
+#include "aimpc/ocp/robot_problem.h"
+#include "allocation_counter.h"
+#include "ballbot_fixture.h"
+#include "test_dynamics.h"
+
+namespace aimpc::mpc {
+namespace {
+
+using testing::PendulumDynamics;
+
+struct PendulumSetup {
+  std::shared_ptr<PendulumDynamics> dyn = std::make_shared<PendulumDynamics>();
+  ocp::OptimalControlProblem problem;
+  ocp::Reference ref{2, 1};
+  PendulumSetup() {
+    problem.dynamics = dyn;
+    problem.running.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+        "track", Eigen::Vector2d(10, 1), Eigen::VectorXd::Constant(1, 0.1)));
+    problem.terminal.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+        "final", Eigen::Vector2d(100, 10), Eigen::VectorXd()));
+    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  }
+};
+
+MpcSettings convergingSettings() {
+  MpcSettings s;
+  s.grid = solver::TimeGrid::uniform(30, 1.5);
+  s.slq.relative_cost_tolerance = 1e-6;
+  s.iterations_per_update = 50;
+  return s;
+}
+
+TEST(Mpc, WarmStartCutsIterations) {
+  PendulumSetup p;
+  const Eigen::Vector2d x0(0.4, 0.0);
+  Mpc cold(p.problem, convergingSettings());
+  const MpcUpdate first = cold.update(0.0, x0, p.ref);
+  ASSERT_TRUE(first.published);
+  // Advance the state along the plan by 5 ms; re-solve warm and cold.
+  Eigen::Vector2d x1;
+  cold.policy().plannedState(0.005, x1);
+  const MpcUpdate warm = cold.update(0.005, x1, p.ref);
+  Mpc fresh(p.problem, convergingSettings());
+  const MpcUpdate from_scratch = fresh.update(0.005, x1, p.ref);
+  ASSERT_EQ(warm.solve.status, solver::SlqStatus::kConverged);
+  ASSERT_EQ(from_scratch.solve.status, solver::SlqStatus::kConverged);
+  EXPECT_LT(warm.solve.iterations, from_scratch.solve.iterations)
+      << "warm " << warm.solve.iterations << " cold " << from_scratch.solve.iterations;
+  EXPECT_NEAR(warm.solve.cost, from_scratch.solve.cost, 1e-3 * from_scratch.solve.cost);
+}
+
+TEST(Mpc, NonFiniteDynamicsFailAndKeepTheLastGoodPolicy) {
+  PendulumSetup p;
+  MpcSettings s;
+  s.grid = solver::TimeGrid::uniform(30, 1.5);
+  Mpc mpc(p.problem, s);
+  ASSERT_TRUE(mpc.update(0.0, Eigen::Vector2d(0.3, 0), p.ref).published);
+  const Policy before = mpc.policy();
+  p.dyn->inject_nan = true;
+  const MpcUpdate bad = mpc.update(0.005, Eigen::Vector2d(0.29, 0), p.ref);
+  EXPECT_FALSE(bad.published);
+  EXPECT_EQ(bad.solve.status, solver::SlqStatus::kNonFinite);
+  EXPECT_EQ(mpc.failures(), 1);
+  EXPECT_EQ(mpc.policy().update_index, before.update_index);
+  EXPECT_EQ(mpc.policy().times, before.times);
+  for (size_t k = 0; k < before.u.size(); ++k)
+    EXPECT_EQ(mpc.policy().u[k], before.u[k]);
+  // A NaN measurement is rejected the same way.
+  p.dyn->inject_nan = false;
+  EXPECT_FALSE(mpc.update(0.01, Eigen::Vector2d(std::nan(""), 0), p.ref).published);
+  EXPECT_TRUE(mpc.update(0.01, Eigen::Vector2d(0.28, 0), p.ref).published);
+}
+
+TEST(Policy, EvaluatesFeedforwardPlusFeedbackWithZeroOrderHold) {
+  Policy p;
+  p.times = {0.0, 0.1, 0.3};
+  p.x = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 2), Eigen::Vector2d(3, 4)};
+  p.u = {Eigen::VectorXd::Constant(1, 5.0), Eigen::VectorXd::Constant(1, 7.0)};
+  p.gains = {(Eigen::MatrixXd(1, 2) << 1, 10).finished(),
+             (Eigen::MatrixXd(1, 2) << -1, 0.5).finished()};
+  Eigen::VectorXd u(1);
+  // t = 0.05: x* = (0.5, 1), u* = 5, K = [1 10]; x = (0, 0) -> 5 + 0.5 + 10
+  ASSERT_TRUE(p.evaluate(0.05, Eigen::Vector2d(0, 0), u));
+  EXPECT_DOUBLE_EQ(u[0], 15.5);
+  // t = 0.2: x* = (2, 3), u* = 7, K = [-1 0.5]; x = (1, 1) -> 7 - 1 + 1
+  ASSERT_TRUE(p.evaluate(0.2, Eigen::Vector2d(1, 1), u));
+  EXPECT_DOUBLE_EQ(u[0], 7.0);
+  // Past the horizon the last node holds: x* = (3, 4), u* = 7.
+  ASSERT_TRUE(p.evaluate(1.0, Eigen::Vector2d(3, 4), u));
+  EXPECT_DOUBLE_EQ(u[0], 7.0);
+  EXPECT_FALSE(p.evaluate(0.2, Eigen::Vector2d(std::nan(""), 0), u));
+  EXPECT_FALSE(Policy{}.evaluate(0.0, Eigen::Vector2d(0, 0), u));
+}
+
+TEST(PolicyExchange, ReaderSeesNewestAndNeverATornPolicy) {
+  PolicyExchange ex;
+  EXPECT_TRUE(ex.latest().empty());
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    for (long i = 0; i < 20000; ++i) {
+      Policy& p = ex.writeBuffer();
+      p.times.assign(3, static_cast<double>(i));
+      p.u.assign(2, Eigen::VectorXd::Constant(4, static_cast<double>(i)));
+      p.update_index = i;
+      ex.publish();
+    }
+    done = true;
+  });
+  long last = -1;
+  while (!done) {
+    const Policy& p = ex.latest();
+    if (p.empty()) continue;
+    ASSERT_GE(p.update_index, last);  // never goes back in time
+    for (double t : p.times)
+      ASSERT_EQ(t, static_cast<double>(p.update_index));
+    for (const auto& u : p.u)
+      ASSERT_TRUE((u.array() == p.update_index).all());
+    last = p.update_index;
+  }
+  writer.join();
+  EXPECT_EQ(ex.latest().update_index, 19999);
+}
+
+TEST(MpcThread, SolvesInTheBackgroundAndPublishes) {
+  PendulumSetup p;
+  MpcSettings s;
+  s.grid = solver::TimeGrid::uniform(30, 1.5);
+  MpcThread runner(p.problem, s, p.ref, 0.005);
+  EXPECT_TRUE(runner.latestPolicy().empty());
+  runner.postObservation(0.0, Eigen::Vector2d(0.3, 0.0));
+  runner.waitForUpdates(1);
+  for (int i = 1; i <= 5; ++i) {
+    runner.postObservation(0.005 * i, Eigen::Vector2d(0.3, 0.0));
+    runner.waitForUpdates(i + 1);
+  }
+  const Policy& policy = runner.latestPolicy();
+  ASSERT_FALSE(policy.empty());
+  EXPECT_GE(policy.update_index, 1);
+  EXPECT_EQ(runner.failures(), 0);
+  Eigen::VectorXd u(1);
+  EXPECT_TRUE(policy.evaluate(0.03, Eigen::Vector2d(0.3, 0.0), u));
+  EXPECT_LT(u[0], 0.0);  // pushes the pendulum back towards upright (theta = 0)
+}
+
+TEST(Mpc, BallbotUpdateAllocatesNothingAfterWarmUp) {
+  testing::PlanningModel pm;
+  const auto problem = ocp::makeRobotProblem(pm.robot, ocp::defaultRobotProblemSettings(pm.robot));
+  ocp::Reference ref(pm.robot.nx(), pm.robot.nu());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(pm.robot.nx());
+  x[pm.robot.dofIndex("shoulder_pitch")] = 0.3;
+  ref.setConstant(x, Eigen::VectorXd::Zero(pm.robot.nu()));
+  for (int threads : {1, 2}) {
+    MpcSettings s;
+    s.slq.threads = threads;
+    Mpc mpc(problem, s);
+    Eigen::VectorXd u(pm.robot.nu());
+    for (int i = 0; i < 3; ++i)
+      mpc.update(0.005 * i, x, ref);
+    testing::AllocationScope scope;
+    for (int i = 3; i < 13; ++i) {
+      x[0] += 1e-4;
+      ASSERT_TRUE(mpc.update(0.005 * i, x, ref).published);
+      ASSERT_TRUE(mpc.policy().evaluate(0.005 * i + 0.001, x, u));
+    }
+    EXPECT_EQ(scope.count(), 0u) << threads << " thread(s)";
+  }
+}
+
+}  // namespace
+}  // namespace aimpc::mpc
