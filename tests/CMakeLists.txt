@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(config_io)
+add_subdirectory(ocp)
 add_subdirectory(solver)
 add_subdirectory(mpc)
 add_subdirectory(sim)

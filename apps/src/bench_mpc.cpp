@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "aimpc/config/mpc_settings.h"
 #include "aimpc/mpc/mpc.h"
 #include "aimpc/ocp/robot_problem.h"
 #include "aimpc/sim/mujoco_handle.h"
@@ -30,10 +31,9 @@ struct RunStats {
   long failures = 0;
 };
 
-RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, int threads) {
+RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, mpc::MpcSettings settings,
+             int threads) {
   const auto problem = ocp::makeRobotProblem(robot, ocp::defaultRobotProblemSettings(robot));
-  mpc::MpcSettings settings;
-  settings.grid = solver::TimeGrid::geometric(o.intervals, o.horizon, o.first_step);
   settings.slq.threads = threads;
   mpc::Mpc mpc(problem, settings);
   const int nv = robot.nv(), nx = robot.nx(), nu = robot.nu();
@@ -122,16 +122,23 @@ std::string benchMpc(const BenchMpcOptions& o) {
       m.get(),
       sim::RobotModelOptions{o.problem == "ballbot-base" ? std::vector<std::string>{}
                                                          : std::vector<std::string>{"grasp"}});
-  const solver::TimeGrid grid = solver::TimeGrid::geometric(o.intervals, o.horizon, o.first_step);
-  const RunStats one = run(robot, o, 1);
-  const RunStats two = run(robot, o, 2);
+  const std::string config_path =
+      o.config.empty() ? config::configDirectory() + "/mpc.yaml" : o.config;
+  const mpc::MpcSettings settings =
+      config::readMpcSettings(config::loadYamlFile(config_path).root());
+  const solver::TimeGrid& grid = settings.grid;
+  const RunStats one = run(robot, o, settings, 1);
+  const RunStats two = run(robot, o, settings, 2);
   return fmt::format(
-      "{{\"benchmark\": \"mpc\", \"problem\": \"{}\", \"nx\": {}, \"nu\": {}, \"horizon_s\": {}, "
+      "{{\"benchmark\": \"mpc\", \"problem\": \"{}\", \"nx\": {}, \"nu\": {}, \"horizon_s\": "
+      "{:.3f}, "
       "\"intervals\": {}, \"first_step_s\": {:.4f}, \"last_step_s\": {:.4f}, "
-      "\"mpc_period_s\": 0.005, \"updates\": {}, \"iterations_per_update\": 1, "
-      "\"one_thread\": {}, \"two_threads\": {}}}",
-      o.problem, robot.nx(), robot.nu(), o.horizon, o.intervals, grid.steps.front(),
-      grid.steps.back(), o.updates, statsJson(one), statsJson(two));
+      "\"mpc_period_s\": 0.005, \"updates\": {}, "
+      "\"iterations_per_update\": {}, \"config\": \"{}\", \"one_thread\": {}, "
+      "\"two_threads\": {}}}",
+      o.problem, robot.nx(), robot.nu(), grid.horizon(), grid.intervals(), grid.steps.front(),
+      grid.steps.back(), o.updates, settings.iterations_per_update, config_path, statsJson(one),
+      statsJson(two));
 }
 
 }  // namespace aimpc::apps

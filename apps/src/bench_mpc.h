@@ -13,9 +13,7 @@ namespace aimpc::apps {
 struct BenchMpcOptions {
   std::string problem = "ballbot-manipulator";  // or "ballbot-base"
   int updates = 600;
-  int intervals = 30;
-  double first_step = 0.01;  // [s]
-  double horizon = 1.5;      // [s]
+  std::string config;  // MPC settings YAML; empty = config/mpc.yaml (threads set to 1 and 2)
 };
 
 std::string benchMpc(const BenchMpcOptions& options);

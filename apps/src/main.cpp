@@ -34,11 +34,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"ballbot-manipulator", "ballbot-base"}));
   bench_mpc->add_option("--updates", mpc.updates, "MPC updates (5 ms apart)")
       ->check(CLI::Range(10, 1000000));
-  bench_mpc->add_option("--intervals", mpc.intervals, "horizon grid intervals")
-      ->check(CLI::Range(2, 10000));
-  bench_mpc->add_option("--first-step", mpc.first_step, "first grid interval [s]")
-      ->check(CLI::Range(1e-4, 1.0));
-  bench_mpc->add_option("--horizon", mpc.horizon, "horizon [s]")->check(CLI::Range(0.01, 100.0));
+  bench_mpc->add_option("--config", mpc.config, "MPC settings YAML (default config/mpc.yaml)")
+      ->check(CLI::ExistingFile);
 
   try {
     app.parse(argc, argv);
