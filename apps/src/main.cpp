@@ -1,5 +1,7 @@
 // aimpc: adaptive interaction MPC for mobile manipulators. Command-line entry point.
 //   aimpc bench dynamics [--states N] [--repeats N] [--seed N] [--model FILE]
+//   aimpc run --scenario NAME|FILE [--profile sim|hardware] [--mode sync|realtime] [--seed N]
+//             [--duration S] [--mpc-config FILE] --out DIR
 //   aimpc bench mpc [--problem ballbot-manipulator|ballbot-base] [--updates N] ...
 // Exit codes: 0 success, 1 task failure, 2 bad input.
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 
 #include "bench_dynamics.h"
 #include "bench_mpc.h"
+#include "run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"aimpc: adaptive interaction MPC for mobile manipulators"};
@@ -37,6 +40,20 @@ int main(int argc, char** argv) {
   bench_mpc->add_option("--config", mpc.config, "MPC settings YAML (default config/mpc.yaml)")
       ->check(CLI::ExistingFile);
 
+  aimpc::apps::RunCommandOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run one closed-loop scenario in MuJoCo");
+  run_cmd->add_option("--scenario", run.scenario, "NAME (config/scenarios/NAME.yaml) or FILE")
+      ->required();
+  run_cmd->add_option("--profile", run.profile, "sim | hardware")
+      ->check(CLI::IsMember({"sim", "hardware"}));
+  run_cmd->add_option("--mode", run.mode, "sync | realtime")
+      ->check(CLI::IsMember({"sync", "realtime"}));
+  run_cmd->add_option("--seed", run.seed, "random seed of the sensor noise");
+  run_cmd->add_option("--duration", run.duration, "simulated time [s], overrides the scenario")
+      ->check(CLI::Range(1e-3, 3600.0));
+  run_cmd->add_option("--mpc-config", run.mpc_config, "MPC settings (default config/mpc.yaml)");
+  run_cmd->add_option("--out", run.out, "output folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +61,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    if (run_cmd->parsed()) return aimpc::apps::runCommand(run);
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));
     if (bench_mpc->parsed()) fmt::print("{}\n", aimpc::apps::benchMpc(mpc));
   } catch (const std::exception& e) {

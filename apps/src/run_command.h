@@ -1,0 +1,22 @@
+// `aimpc run`: one closed-loop scenario in MuJoCo (sim/closed_loop.h). Writes
+// DIR/effective_config.yaml, DIR/log.csv, DIR/timing.csv and DIR/summary.json.
+// Returns the exit code: 0 success, 1 task failure (fall, fault), 2 bad input.
+#pragma once
+
+#include <string>
+
+namespace aimpc::apps {
+
+struct RunCommandOptions {
+  std::string scenario;          // NAME (config/scenarios/NAME.yaml) or FILE
+  std::string profile = "sim";   // sim | hardware
+  std::string mode = "sync";     // sync | realtime
+  unsigned seed = 1;
+  double duration = -1.0;        // [s] overrides the scenario's when > 0
+  std::string mpc_config;        // default config/mpc.yaml
+  std::string out;               // output folder (created)
+};
+
+int runCommand(const RunCommandOptions& options);
+
+}  // namespace aimpc::apps

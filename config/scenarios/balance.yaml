@@ -1,0 +1,13 @@
+# Hold position for 20 s (issue 4). Every key is required unless marked optional.
+name: balance
+task: balance                # balance | drive | reach
+duration: 20.0               # [s] simulated time
+initial:
+  arm: [0.0, 0.0, 0.0]       # [rad] shoulder_yaw, shoulder_pitch, elbow at t = 0 (arm up)
+  base_pitch: 0.0            # [rad] initial base tilt
+  base_roll: 0.0             # [rad]
+loop:
+  mpc_period: 0.005          # [s] between MPC updates (a multiple of the 1 ms sim step)
+  mpc_latency: 0.0           # [s] delay from an MPC update to its policy taking effect (sync)
+  log_period: 0.01           # [s] between log.csv rows
+  fall_tilt_deg: 30.0        # [deg] a base tilt beyond this ends the run as a fall

@@ -1,0 +1,16 @@
+# Move the base 1 m and stop (issue 4).
+name: drive
+task: drive
+duration: 8.0                # [s]
+initial:
+  arm: [0.0, 0.3, 0.6]       # [rad]
+  base_pitch: 0.0            # [rad]
+  base_roll: 0.0             # [rad]
+drive:
+  goal: [1.0, 0.0]           # [m] world x, y of the ball centre (starts at the origin)
+  move_time: 4.0             # [s] rest-to-rest quintic from the start to the goal
+loop:
+  mpc_period: 0.005          # [s]
+  mpc_latency: 0.0           # [s]
+  log_period: 0.01           # [s]
+  fall_tilt_deg: 30.0        # [deg]

@@ -1,0 +1,56 @@
+#include "aimpc/config/scenario.h"
+
+#include "aimpc/config/mpc_settings.h"
+
+namespace aimpc::config {
+namespace {
+
+Eigen::Vector3d vec3(const YamlNode& n, const char* key, const Range& r = any()) {
+  const auto v = n.numbers(key, 3, r);
+  return {v[0], v[1], v[2]};
+}
+
+}  // namespace
+
+std::string scenarioPath(const std::string& s) {
+  const bool is_path = s.find('/') != std::string::npos ||
+                       (s.size() > 5 && s.compare(s.size() - 5, 5, ".yaml") == 0);
+  return is_path ? s : configDirectory() + "/scenarios/" + s + ".yaml";
+}
+
+sim::Scenario readScenario(const YamlNode& node) {
+  sim::Scenario s;
+  s.name = node.string("name");
+  const std::string task = node.choice("task", {"balance", "drive", "reach"});
+  s.task = task == "balance" ? sim::TaskType::kBalance
+           : task == "drive" ? sim::TaskType::kDrive
+                             : sim::TaskType::kReach;
+  s.duration = node.number("duration", Range{0.0, 3600.0, false, true});
+  const YamlNode init = node.child("initial");
+  s.initial_arm = vec3(init, "arm", inRange(-3.2, 3.2));
+  s.initial_pitch = init.number("base_pitch", inRange(-0.5, 0.5));
+  s.initial_roll = init.number("base_roll", inRange(-0.5, 0.5));
+  if (s.task == sim::TaskType::kDrive) {
+    const YamlNode drive = node.child("drive");
+    const auto goal = drive.numbers("goal", 2, inRange(-100, 100));
+    s.goal = {goal[0], goal[1]};
+    s.move_time = drive.number("move_time", greaterThan(0.0));
+  }
+  if (s.task == sim::TaskType::kReach) {
+    const YamlNode reach = node.child("reach");
+    s.reach_offset = vec3(reach, "offset", inRange(-1.0, 1.0));
+    s.reach_period = reach.number("period", greaterThan(0.0));
+    s.reach_start = reach.number("start", nonNegative());
+    s.ee_position_weight = reach.number("position_weight", nonNegative());
+    s.ee_orientation_weight = reach.number("orientation_weight", nonNegative());
+  }
+  const YamlNode loop = node.child("loop");
+  s.mpc_period = loop.number("mpc_period", inRange(0.001, 1.0));
+  s.mpc_latency = loop.number("mpc_latency", inRange(0.0, 1.0));
+  s.log_period = loop.number("log_period", inRange(0.001, 10.0));
+  s.fall_tilt_deg = loop.number("fall_tilt_deg", Range{0.0, 90.0, false, true});
+  node.finish();
+  return s;
+}
+
+}  // namespace aimpc::config

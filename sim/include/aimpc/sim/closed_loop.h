@@ -1,0 +1,57 @@
+// The MPC driving the truth model in MuJoCo (issue 4, DESIGN.md sections 1 and 6): every tick
+// (the truth model's timestep, 1 ms) the measured planning state (measurement_model.h) goes
+// through the newest MPC policy, tau = u*(t) + K(t)(x*(t) - x), limited to the actuator limits
+// and applied after the profile's actuation latency; the MPC is updated every mpc_period with
+// the references of the scenario's task.
+//   synchronous mode: the update runs inside the loop on simulated time and its policy takes
+//     effect mpc_latency later; bit-reproducible for a given seed;
+//   real-time mode: the MPC runs in its own thread (mpc_thread.h), the loop is paced by the
+//     wall clock and swaps in the newest policy without blocking; updates slower than
+//     mpc_period count as overruns.
+// Any MuJoCo warning ends the run as a fault naming it; a tilt beyond fall_tilt_deg is a fall.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "aimpc/mpc/mpc.h"
+#include "aimpc/sim/scenario.h"
+#include "aimpc/sim/sim_profile.h"
+
+namespace aimpc::sim {
+
+struct RunOptions {
+  Scenario scenario;
+  SimProfile profile;
+  mpc::MpcSettings mpc;
+  bool realtime = false;
+  unsigned seed = 1;
+  std::string truth_model;     // empty = models/truth/ballbot.xml
+  std::string planning_model;  // empty = models/planning/ballbot.xml
+};
+
+struct RunSummary {
+  bool fell = false;
+  std::string fault;                  // "" or what ended the run early
+  std::vector<std::string> sim_warnings;
+  double max_tilt_deg = 0.0;
+  double sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;  // [s], [s], sim / wall
+  double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
+  long mpc_updates = 0, mpc_failures = 0, overruns = 0;
+  // task metrics [m]
+  double drift = 0.0;            // balance: largest distance of the ball from its start
+  double final_error = 0.0;      // drive: |ball - goal| at the end
+  double overshoot = 0.0;        // drive: largest travel beyond the goal along the path
+  double ee_rmse = 0.0, ee_max_error = 0.0;  // reach: grasp point vs its reference line
+  bool succeeded() const { return !fell && fault.empty(); }
+};
+
+// Runs the scenario. log: CSV rows every log_period (time first); timing: one CSV row per MPC
+// update with its wall time (kept out of log so that log is reproducible). Throws only for
+// bad options (missing model file...), before anything runs.
+RunSummary runClosedLoop(const RunOptions& options, std::ostream& log, std::ostream& timing);
+
+std::string summaryJson(const RunOptions& options, const RunSummary& summary);
+
+}  // namespace aimpc::sim

@@ -1,0 +1,37 @@
+// A closed-loop scenario (issue 4): what the ballbot manipulator is asked to do in the truth
+// simulation. Loaded from YAML by aimpc::config::readScenario (config/scenarios/*.yaml, where
+// every key is documented with its unit).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace aimpc::sim {
+
+enum class TaskType { kBalance, kDrive, kReach };
+
+struct Scenario {
+  std::string name = "balance";
+  TaskType task = TaskType::kBalance;
+  double duration = 20.0;                                   // [s]
+  Eigen::Vector3d initial_arm{0.0, 0.3, 0.6};               // [rad] shoulder yaw, pitch, elbow
+  double initial_pitch = 0.0, initial_roll = 0.0;           // [rad] base tilt at t = 0
+  // drive: the base moves from the origin to `goal` along a quintic in `move_time`
+  Eigen::Vector2d goal{1.0, 0.0};                           // [m] world x, y
+  double move_time = 4.0;                                   // [s]
+  // reach: the grasp point moves by `reach_offset` (world) and back along a straight line,
+  // out in reach_period / 2 and back in reach_period / 2, starting at reach_start
+  Eigen::Vector3d reach_offset{0.3, 0.0, 0.0};              // [m]
+  double reach_period = 6.0, reach_start = 1.0;             // [s]
+  double ee_position_weight = 2.0e4;                        // [1/m^2]
+  double ee_orientation_weight = 50.0;                      // [-]
+  // closed loop
+  double mpc_period = 0.005;                                // [s] between MPC updates
+  double mpc_latency = 0.0;                                 // [s] solve-to-apply delay (sync)
+  double log_period = 0.01;                                 // [s] between log.csv rows
+  double fall_tilt_deg = 30.0;                              // [deg] a tilt beyond this is a fall
+};
+
+const char* toString(TaskType t);
+
+}  // namespace aimpc::sim

@@ -1,0 +1,357 @@
+#include "aimpc/sim/closed_loop.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <memory>
+#include <thread>
+
+#include "aimpc/model/frame_kinematics.h"
+#include "aimpc/model/kinematics.h"
+#include "aimpc/mpc/mpc_thread.h"
+#include "aimpc/ocp/robot_problem.h"
+#include "aimpc/sim/ballbot_state.h"
+#include "aimpc/sim/measurement_model.h"
+#include "aimpc/sim/mujoco_handle.h"
+#include "aimpc/sim/robot_model_builder.h"
+
+namespace aimpc::sim {
+
+const char* toString(TaskType t) {
+  switch (t) {
+    case TaskType::kBalance: return "balance";
+    case TaskType::kDrive: return "drive";
+    case TaskType::kReach: return "reach";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Quintic rest-to-rest blend s(tau), tau in [0, 1], and its derivative ds/dtau.
+void quintic(double tau, double& s, double& ds) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+  ds = 30 * tau * tau * (1 - 2 * tau + tau * tau);
+}
+
+// The task's reference at absolute time t: state x_ref (size nx) and grasp-point position.
+class TaskReference {
+ public:
+  TaskReference(const Scenario& s, const model::RobotModel& m, const Eigen::VectorXd& x0,
+                const Eigen::Vector3d& ee0, const Eigen::Vector4d& ee_quat0)
+      : s_(s), m_(m), x0_(x0), ee0_(ee0), quat0_(ee_quat0) {}
+
+  void state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
+    x = x0_;
+    const auto& w = m_.omniwheels();
+    x[w.dof_pitch] = 0.0;
+    x[w.dof_roll] = 0.0;
+    if (s_.task == TaskType::kDrive) {
+      double a, da;
+      quintic(t / s_.move_time, a, da);
+      x[w.dof_x] = x0_[w.dof_x] + a * (s_.goal.x() - x0_[w.dof_x]);
+      x[w.dof_y] = x0_[w.dof_y] + a * (s_.goal.y() - x0_[w.dof_y]);
+      const double rate = t >= 0 && t <= s_.move_time ? da / s_.move_time : 0.0;
+      x[m_.nv() + w.dof_x] = rate * (s_.goal.x() - x0_[w.dof_x]);
+      x[m_.nv() + w.dof_y] = rate * (s_.goal.y() - x0_[w.dof_y]);
+    }
+  }
+  Eigen::Vector3d eePosition(double t) const {
+    if (s_.task != TaskType::kReach) return ee0_;
+    const double half = 0.5 * s_.reach_period, tr = t - s_.reach_start;
+    double a = 0.0, da;
+    if (tr > 0 && tr < half)
+      quintic(tr / half, a, da);
+    else if (tr >= half && tr < 2 * half) {
+      quintic((tr - half) / half, a, da);
+      a = 1.0 - a;
+    }
+    return ee0_ + a * s_.reach_offset;
+  }
+  const Eigen::Vector4d& eeQuaternion() const { return quat0_; }
+  bool reaching(double t) const {
+    return s_.task == TaskType::kReach && t >= s_.reach_start &&
+           t <= s_.reach_start + s_.reach_period;
+  }
+
+  // Knots every 0.05 s over [t, t + span] into ref.
+  void fill(double t, double span, ocp::Reference& ref) {
+    const int n = static_cast<int>(std::ceil(span / 0.05)) + 1;
+    times_.resize(n);
+    states_.resize(n, x0_);
+    inputs_.resize(n, Eigen::VectorXd::Zero(m_.nu()));
+    positions_.resize(n);
+    quats_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      times_[i] = t + 0.05 * i;
+      state(times_[i], states_[i]);
+      positions_[i] = eePosition(times_[i]);
+      quats_[i] = quat0_;
+    }
+    ref.setStateInput(times_, states_, inputs_);
+    ref.setPose(times_, positions_, quats_);
+  }
+
+ private:
+  const Scenario& s_;
+  const model::RobotModel& m_;
+  Eigen::VectorXd x0_;
+  Eigen::Vector3d ee0_;
+  Eigen::Vector4d quat0_;
+  std::vector<double> times_;
+  std::vector<Eigen::VectorXd> states_, inputs_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<Eigen::Vector4d> quats_;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double idx = p * (v.size() - 1);
+  const size_t i = static_cast<size_t>(idx);
+  return i + 1 < v.size() ? v[i] + (idx - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+double tiltDeg(const model::RobotModel& m, const Eigen::VectorXd& x) {
+  const auto& w = m.omniwheels();
+  return std::acos(std::clamp(std::cos(x[w.dof_pitch]) * std::cos(x[w.dof_roll]), -1.0, 1.0)) *
+         180.0 / M_PI;
+}
+
+}  // namespace
+
+RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& timing) {
+  const Scenario& sc = o.scenario;
+  const MjModelPtr truth = loadModel(o.truth_model.empty() ? truthModelPath() : o.truth_model);
+  const MjModelPtr planning_mj =
+      loadModel(o.planning_model.empty() ? planningModelPath() : o.planning_model);
+  const model::RobotModel robot = buildRobotModel(planning_mj.get());
+  const int nv = robot.nv(), nx = robot.nx(), nu = robot.nu();
+  // Profile mismatch: the truth base differs from what the planning model believes.
+  const int base_body = mj_name2id(truth.get(), mjOBJ_BODY, "base");
+  if (base_body < 0) throw MujocoError("truth model: body 'base' is missing");
+  truth->body_mass[base_body] *= o.profile.base_mass_scale;
+  truth->body_inertia[3 * base_body] *= o.profile.base_mass_scale;
+  truth->body_inertia[3 * base_body + 1] *= o.profile.base_mass_scale;
+  truth->body_inertia[3 * base_body + 2] *= o.profile.base_mass_scale;
+  for (int i = 0; i < 3; ++i) truth->body_ipos[3 * base_body + i] += o.profile.base_com_offset[i];
+  const MjDataPtr d = makeData(truth.get());
+  const BallbotTruthState state(truth.get(), robot);
+  for (int k = 0; k < nu; ++k)
+    if (mj_name2id(truth.get(), mjOBJ_ACTUATOR, robot.input(k).name.c_str()) != k)
+      throw MujocoError("truth model: actuator " + std::to_string(k) + " is not '" +
+                        robot.input(k).name + "'");
+  const int wrist_servo = mj_name2id(truth.get(), mjOBJ_ACTUATOR, "wrist_servo");
+  const double dt = truth->opt.timestep;
+  const int mpc_every = std::max(1, static_cast<int>(std::lround(sc.mpc_period / dt)));
+  const int log_every = std::max(1, static_cast<int>(std::lround(sc.log_period / dt)));
+  const long steps = std::lround(sc.duration / dt);
+
+  // Initial state and references.
+  const auto& w = robot.omniwheels();
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(nx);
+  const char* arm[3] = {"shoulder_yaw", "shoulder_pitch", "elbow"};
+  for (int i = 0; i < 3; ++i)
+    if (const int j = robot.dofIndex(arm[i]); j >= 0) x0[j] = sc.initial_arm[i];
+  x0[w.dof_pitch] = sc.initial_pitch;
+  x0[w.dof_roll] = sc.initial_roll;
+  state.write(truth.get(), d.get(), x0);
+  const int grasp = robot.frameIndex("grasp");
+  model::RobotData kin(robot);
+  Eigen::VectorXd x_up = x0;
+  x_up[w.dof_pitch] = x_up[w.dof_roll] = 0.0;
+  model::forwardKinematics(robot, kin, x_up.head(nv));
+  const model::FramePose pose0 = model::framePose(robot, kin, grasp);
+  const Eigen::Quaterniond q0(pose0.rotation);
+  TaskReference task(sc, robot, x0, pose0.translation, Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()));
+
+  ocp::RobotProblemSettings weights = ocp::defaultRobotProblemSettings(robot);
+  if (sc.task == TaskType::kReach) {
+    weights.end_effector_cost = true;
+    weights.end_effector_weights << sc.ee_position_weight, sc.ee_position_weight,
+        sc.ee_position_weight, sc.ee_orientation_weight, sc.ee_orientation_weight,
+        sc.ee_orientation_weight;
+    for (const char* j : arm) {
+      const int i = robot.dofIndex(j);
+      weights.state_weights[i] = 1.0;
+      weights.terminal_weights[i] = 10.0;
+    }
+  }
+  const ocp::OptimalControlProblem problem = ocp::makeRobotProblem(robot, weights);
+  ocp::Reference ref(nx, nu, 128);
+  const double span = o.mpc.grid.horizon() + 0.1;
+  task.fill(0.0, span, ref);
+
+  MeasurementModel sensors(robot, o.profile, o.seed);
+  std::unique_ptr<mpc::Mpc> sync_mpc;
+  std::unique_ptr<mpc::MpcThread> rt_mpc;
+  if (o.realtime)
+    rt_mpc = std::make_unique<mpc::MpcThread>(problem, o.mpc, ref, sc.mpc_period);
+  else
+    sync_mpc = std::make_unique<mpc::Mpc>(problem, o.mpc);
+  mpc::Policy active, pending;
+  double pending_from = -1.0;
+
+  // Log header.
+  log << "time";
+  for (int i = 0; i < nv; ++i) log << ",q_" << robot.dof(i).name;
+  for (int i = 0; i < nv; ++i) log << ",v_" << robot.dof(i).name;
+  for (int i = 0; i < nv; ++i) log << ",ref_q_" << robot.dof(i).name;
+  for (int i = 0; i < nv; ++i) log << ",ref_v_" << robot.dof(i).name;
+  for (int k = 0; k < nu; ++k) log << ",u_" << robot.input(k).name;
+  log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status\n";
+  timing << "time,solve_ms,status,iterations,cost\n";
+  log.precision(9);
+  timing.precision(9);
+
+  RunSummary r;
+  Eigen::VectorXd x(nx), xm(nx), u(nu), xr(nx);
+  const int lat = std::max(0, o.profile.actuation_latency_ticks);
+  std::vector<Eigen::VectorXd> queue(lat + 1, Eigen::VectorXd::Zero(nu));
+  std::vector<double> solve_ms;
+  solve_ms.reserve(steps / mpc_every + 2);
+  const char* last_status = "none";
+  double ee_sq = 0.0;
+  long ee_n = 0;
+  const Eigen::Vector2d start(x0[w.dof_x], x0[w.dof_y]);
+  const Eigen::Vector2d path = sc.goal - start;
+  const auto wall_start = Clock::now();
+  for (long step = 0; step <= steps; ++step) {
+    const double t = step * dt;
+    state.read(truth.get(), d.get(), x);
+    const double tilt = tiltDeg(robot, x);
+    r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);
+    const Eigen::Vector2d ball(x[w.dof_x], x[w.dof_y]);
+    r.drift = std::max(r.drift, (ball - start).norm());
+    if (sc.task == TaskType::kDrive && path.norm() > 0)
+      r.overshoot = std::max(r.overshoot, (ball - sc.goal).dot(path.normalized()));
+    model::forwardKinematics(robot, kin, x.head(nv));
+    const Eigen::Vector3d ee = model::framePose(robot, kin, grasp).translation;
+    const Eigen::Vector3d ee_ref = task.eePosition(t);
+    if (task.reaching(t)) {
+      const double e = (ee - ee_ref).norm();
+      ee_sq += e * e;
+      ++ee_n;
+      r.ee_max_error = std::max(r.ee_max_error, e);
+    }
+    if (tilt > sc.fall_tilt_deg) {
+      r.fell = true;
+      r.fault = fmt::format("fell over at t = {:.3f} s (tilt {:.1f} deg)", t, tilt);
+    }
+    if (step == steps || r.fell) {
+      r.sim_time = t;
+      r.final_error = (ball - sc.goal).norm();
+      break;
+    }
+    sensors.measureState(x, xm);
+    // MPC update.
+    if (step % mpc_every == 0) {
+      task.fill(t, span, ref);
+      if (o.realtime) {
+        rt_mpc->setReference(ref);
+        rt_mpc->postObservation(t, xm);
+        if (step == 0) rt_mpc->waitForUpdates(1);
+      } else {
+        const auto s0 = Clock::now();
+        const mpc::MpcUpdate up = sync_mpc->update(t, xm, ref);
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
+        solve_ms.push_back(ms);
+        ++r.mpc_updates;
+        last_status = solver::toString(up.solve.status);
+        timing << t << ',' << ms << ',' << last_status << ',' << up.solve.iterations << ','
+               << up.solve.cost << '\n';
+        if (up.published) {
+          pending = sync_mpc->policy();
+          pending_from = t + sc.mpc_latency;
+        } else {
+          ++r.mpc_failures;
+        }
+      }
+    }
+    if (!o.realtime && pending_from >= 0 && t + 1e-12 >= pending_from) {
+      std::swap(active, pending);
+      pending_from = -1.0;
+    }
+    const mpc::Policy& policy = o.realtime ? rt_mpc->latestPolicy() : active;
+    // Control at the simulation rate.
+    if (policy.evaluate(t, xm, u)) {
+      for (int k = 0; k < nu; ++k) u[k] = std::clamp(u[k], -robot.input(k).limit, robot.input(k).limit);
+    } else if (!policy.empty()) {
+      r.fault = fmt::format("non-finite control at t = {:.3f} s", t);
+      r.sim_time = t;
+      break;
+    } else {
+      u.setZero();
+    }
+    std::rotate(queue.begin(), queue.begin() + 1, queue.end());
+    queue.back() = u;
+    const Eigen::VectorXd& applied = queue.front();
+    for (int k = 0; k < nu; ++k) d->ctrl[k] = applied[k];
+    if (wrist_servo >= 0) d->ctrl[wrist_servo] = 0.0;
+    if (step % log_every == 0) {
+      task.state(t, xr);
+      log << t;
+      for (int i = 0; i < nx; ++i) log << ',' << x[i];
+      for (int i = 0; i < nx; ++i) log << ',' << xr[i];
+      for (int k = 0; k < nu; ++k) log << ',' << applied[k];
+      log << ',' << ee.x() << ',' << ee.y() << ',' << ee.z() << ',' << ee_ref.x() << ','
+          << ee_ref.y() << ',' << ee_ref.z() << ',' << tilt << ','
+          << (o.realtime ? "async" : last_status) << '\n';
+    }
+    mj_step(truth.get(), d.get());
+    if (const std::string warn = activeWarning(d.get()); !warn.empty()) {
+      r.sim_warnings.push_back(warn);
+      r.fault = "MuJoCo warning " + warn;
+      r.sim_time = t;
+      break;
+    }
+    if (o.realtime)
+      std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
+                                                      std::chrono::duration<double>(t + dt)));
+  }
+  r.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  r.real_time_factor = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
+  if (o.realtime) {
+    r.mpc_updates = rt_mpc->updates();
+    r.mpc_failures = rt_mpc->failures();
+    r.overruns = rt_mpc->overruns();
+  } else {
+    for (double ms : solve_ms)
+      if (ms > 1e3 * sc.mpc_period) ++r.overruns;
+  }
+  r.solve_ms_p50 = percentile(solve_ms, 0.5);
+  r.solve_ms_p99 = percentile(solve_ms, 0.99);
+  r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  r.ee_rmse = ee_n ? std::sqrt(ee_sq / ee_n) : 0.0;
+  log.flush();
+  timing.flush();
+  return r;
+}
+
+std::string summaryJson(const RunOptions& o, const RunSummary& r) {
+  std::string warnings = "[";
+  for (size_t i = 0; i < r.sim_warnings.size(); ++i)
+    warnings += (i ? ", \"" : "\"") + r.sim_warnings[i] + "\"";
+  warnings += "]";
+  return fmt::format(
+      "{{\n  \"scenario\": \"{}\",\n  \"task\": \"{}\",\n  \"profile\": \"{}\",\n  \"mode\": \"{}\",\n"
+      "  \"seed\": {},\n  \"success\": {},\n  \"fell\": {},\n  \"fault\": \"{}\",\n"
+      "  \"max_tilt_deg\": {:.4f},\n  \"sim_warnings\": {},\n"
+      "  \"mpc_solve_ms\": {{\"p50\": {:.4f}, \"p99\": {:.4f}, \"max\": {:.4f}}},\n"
+      "  \"mpc_updates\": {},\n  \"mpc_failures\": {},\n  \"overruns\": {},\n"
+      "  \"sim_time_s\": {:.4f},\n  \"wall_time_s\": {:.4f},\n  \"real_time_factor\": {:.3f},\n"
+      "  \"drift_m\": {:.5f},\n  \"final_error_m\": {:.5f},\n  \"overshoot_m\": {:.5f},\n"
+      "  \"ee_rmse_m\": {:.5f},\n  \"ee_max_error_m\": {:.5f}\n}}\n",
+      o.scenario.name, toString(o.scenario.task), o.profile.name, o.realtime ? "realtime" : "sync",
+      o.seed, r.succeeded(), r.fell, r.fault, r.max_tilt_deg, warnings, r.solve_ms_p50,
+      r.solve_ms_p99, r.solve_ms_max, r.mpc_updates, r.mpc_failures, r.overruns, r.sim_time,
+      r.wall_time, r.real_time_factor, r.drift, r.final_error, r.overshoot, r.ee_rmse,
+      r.ee_max_error);
+}
+
+}  // namespace aimpc::sim

@@ -1,0 +1,27 @@
+#include "aimpc/sim/sim_profile.h"
+
+#include <stdexcept>
+
+namespace aimpc::sim {
+
+SimProfile simProfile(const std::string& name) {
+  SimProfile p;
+  p.name = name;
+  if (name == "sim") return p;
+  if (name != "hardware")
+    throw std::invalid_argument("profile must be 'sim' or 'hardware', got '" + name + "'");
+  p.base_mass_scale = 1.05;
+  p.base_com_offset = Eigen::Vector3d(0.01, 0.0, 0.0);
+  p.encoder_noise = 2e-4;
+  p.encoder_rate_noise = 0.01;
+  p.imu_angle_noise = 1e-3;
+  p.imu_rate_noise = 5e-3;
+  p.odometry_position_noise = 5e-4;
+  p.odometry_velocity_noise = 5e-3;
+  p.torque_noise = 0.05;
+  p.torque_bias = 0.1;
+  p.actuation_latency_ticks = 1;
+  return p;
+}
+
+}  // namespace aimpc::sim
