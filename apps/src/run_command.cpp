@@ -1,7 +1,7 @@
 #include "run_command.h"
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,7 +16,8 @@ namespace {
 std::string indent(const std::string& yaml) {
   std::istringstream in(yaml);
   std::string line, out;
-  while (std::getline(in, line)) out += "  " + line + "\n";
+  while (std::getline(in, line))
+    out += "  " + line + "\n";
   return out;
 }
 

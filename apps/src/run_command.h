@@ -8,13 +8,13 @@
 namespace aimpc::apps {
 
 struct RunCommandOptions {
-  std::string scenario;          // NAME (config/scenarios/NAME.yaml) or FILE
-  std::string profile = "sim";   // sim | hardware
-  std::string mode = "sync";     // sync | realtime
+  std::string scenario;         // NAME (config/scenarios/NAME.yaml) or FILE
+  std::string profile = "sim";  // sim | hardware
+  std::string mode = "sync";    // sync | realtime
   unsigned seed = 1;
-  double duration = -1.0;        // [s] overrides the scenario's when > 0
-  std::string mpc_config;        // default config/mpc.yaml
-  std::string out;               // output folder (created)
+  double duration = -1.0;  // [s] overrides the scenario's when > 0
+  std::string mpc_config;  // default config/mpc.yaml
+  std::string out;         // output folder (created)
 };
 
 int runCommand(const RunCommandOptions& options);

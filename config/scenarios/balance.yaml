@@ -11,3 +11,5 @@ loop:
   mpc_latency: 0.0           # [s] delay from an MPC update to its policy taking effect (sync)
   log_period: 0.01           # [s] between log.csv rows
   fall_tilt_deg: 30.0        # [deg] a base tilt beyond this ends the run as a fall
+  offset_observer_gain: 5.0  # [1/s] momentum-observer model-offset compensation (0 = off)
+  settle_time: 4.0          # [s] balancing before the task clock and the metrics start

@@ -14,3 +14,5 @@ loop:
   mpc_latency: 0.0           # [s]
   log_period: 0.01           # [s]
   fall_tilt_deg: 30.0        # [deg]
+  offset_observer_gain: 5.0  # [1/s] model-offset compensation (0 = off)
+  settle_time: 2.0          # [s] balancing before the task clock and the metrics start

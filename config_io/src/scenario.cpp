@@ -49,6 +49,8 @@ sim::Scenario readScenario(const YamlNode& node) {
   s.mpc_latency = loop.number("mpc_latency", inRange(0.0, 1.0));
   s.log_period = loop.number("log_period", inRange(0.001, 10.0));
   s.fall_tilt_deg = loop.number("fall_tilt_deg", Range{0.0, 90.0, false, true});
+  s.offset_observer_gain = loop.number("offset_observer_gain", inRange(0.0, 1000.0));
+  s.settle_time = loop.number("settle_time", inRange(0.0, 60.0));
   node.finish();
   return s;
 }

@@ -23,7 +23,7 @@ bool solveForward(const RobotModel& model, RobotData& data, ConstVectorRef q, Co
     return false;
   }
   actuationForce(model, data, q, u, with_derivative);
-  data.qdd = data.actuation_force - data.bias;
+  data.qdd = data.actuation_force + data.external_force - data.bias;
   detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
   return true;
 }

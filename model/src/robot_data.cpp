@@ -32,6 +32,7 @@ RobotData::RobotData(const RobotModel& model)
       dactuation_dq(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
       mass_factor(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
       mass_factor_inv_diag(Eigen::VectorXd::Zero(model.nv())),
+      external_force(Eigen::VectorXd::Zero(model.nv())),
       qdd(Eigen::VectorXd::Zero(model.nv())),
       rhs(model.nv(), 2 * model.nv() + model.nu()) {}
 

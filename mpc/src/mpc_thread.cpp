@@ -1,15 +1,20 @@
 #include "aimpc/mpc/mpc_thread.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace aimpc::mpc {
 
 MpcThread::MpcThread(const ocp::OptimalControlProblem& problem, MpcSettings settings,
-                     const ocp::Reference& initial_reference, double period)
+                     const ocp::Reference& initial_reference, double period, ParameterSetter setter,
+                     int parameter_size)
     : mpc_(problem, std::move(settings)),
       period_(period),
       obs_x_(Eigen::VectorXd::Zero(problem.dynamics->nx())),
       work_x_(obs_x_),
+      obs_params_(Eigen::VectorXd::Zero(parameter_size)),
+      work_params_(obs_params_),
+      setter_(std::move(setter)),
       pending_ref_(initial_reference),
       ref_(initial_reference),
       thread_([this] { loop(); }) {}
@@ -33,10 +38,36 @@ void MpcThread::postObservation(double t, ocp::ConstVectorRef x) {
   cv_.notify_one();
 }
 
+void MpcThread::postObservation(double t, ocp::ConstVectorRef x, ocp::ConstVectorRef params) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    obs_t_ = t;
+    obs_x_ = x;
+    obs_params_ = params;
+    params_fresh_ = true;
+    fresh_ = true;
+  }
+  cv_.notify_one();
+}
+
 void MpcThread::setReference(const ocp::Reference& ref) {
   std::lock_guard<std::mutex> lock(mutex_);
   pending_ref_ = ref;
   reference_changed_ = true;
+}
+
+double MpcThread::solveTimePercentile(double p) const {
+  long total = 0;
+  for (long c : histogram_)
+    total += c;
+  if (total == 0) return 0.0;
+  const double target = p * total;
+  long seen = 0;
+  for (size_t i = 0; i < histogram_.size(); ++i) {
+    seen += histogram_[i];
+    if (seen >= target) return (i + 0.5) * 0.01;
+  }
+  return max_solve_ms_;
 }
 
 void MpcThread::waitForUpdates(long n) {
@@ -54,6 +85,10 @@ void MpcThread::loop() {
       t = obs_t_;
       work_x_ = obs_x_;
       fresh_ = false;
+      const bool apply_params = params_fresh_ && setter_;
+      if (apply_params) work_params_ = obs_params_;
+      params_fresh_ = false;
+      if (apply_params) setter_(work_params_);
       if (reference_changed_) {
         ref_ = pending_ref_;
         reference_changed_ = false;
@@ -72,6 +107,9 @@ void MpcThread::loop() {
     if (seconds > period_) overruns_.fetch_add(1);
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      const double ms = 1e3 * seconds;
+      ++histogram_[std::min<size_t>(histogram_.size() - 1, static_cast<size_t>(ms * 100.0))];
+      max_solve_ms_ = std::max(max_solve_ms_, ms);
       updates_.fetch_add(1);
     }
     done_cv_.notify_all();

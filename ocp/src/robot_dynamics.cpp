@@ -18,6 +18,7 @@ bool RobotDynamics::flow(DynamicsData& data, double, ConstVectorRef x, ConstVect
                          VectorRef xdot) const {
   auto& d = static_cast<RobotDynamicsData&>(data).robot;
   const int nv = model_.nv();
+  d.external_force = external_force_;
   if (!model::forwardDynamics(model_, d, x.head(nv), x.tail(nv), u)) return false;
   xdot.head(nv) = x.tail(nv);
   xdot.tail(nv) = d.qdd;
@@ -28,6 +29,7 @@ bool RobotDynamics::linearize(DynamicsData& data, double, ConstVectorRef x, Cons
                               VectorRef xdot, MatrixRef a, MatrixRef b) const {
   auto& d = static_cast<RobotDynamicsData&>(data).robot;
   const int nv = model_.nv();
+  d.external_force = external_force_;
   if (!model::stateSpaceJacobians(model_, d, x, u, a, b)) return false;
   xdot.head(nv) = x.tail(nv);
   xdot.tail(nv) = d.qdd;

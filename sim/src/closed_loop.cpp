@@ -1,16 +1,19 @@
 #include "aimpc/sim/closed_loop.h"
 
+#include <fmt/format.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #include <memory>
 #include <thread>
 
+#include "aimpc/interaction/momentum_observer.h"
+#include "aimpc/model/actuation.h"
 #include "aimpc/model/frame_kinematics.h"
 #include "aimpc/model/kinematics.h"
 #include "aimpc/mpc/mpc_thread.h"
+#include "aimpc/ocp/robot_dynamics.h"
 #include "aimpc/ocp/robot_problem.h"
 #include "aimpc/sim/ballbot_state.h"
 #include "aimpc/sim/measurement_model.h"
@@ -21,9 +24,12 @@ namespace aimpc::sim {
 
 const char* toString(TaskType t) {
   switch (t) {
-    case TaskType::kBalance: return "balance";
-    case TaskType::kDrive: return "drive";
-    case TaskType::kReach: return "reach";
+    case TaskType::kBalance:
+      return "balance";
+    case TaskType::kDrive:
+      return "drive";
+    case TaskType::kReach:
+      return "reach";
   }
   return "unknown";
 }
@@ -79,8 +85,8 @@ class TaskReference {
            t <= s_.reach_start + s_.reach_period;
   }
 
-  // Knots every 0.05 s over [t, t + span] into ref.
-  void fill(double t, double span, ocp::Reference& ref) {
+  // Knots every 0.05 s over absolute [t, t + span] into ref; the task clock is t - offset.
+  void fill(double t, double offset, double span, ocp::Reference& ref) {
     const int n = static_cast<int>(std::ceil(span / 0.05)) + 1;
     times_.resize(n);
     states_.resize(n, x0_);
@@ -89,8 +95,8 @@ class TaskReference {
     quats_.resize(n);
     for (int i = 0; i < n; ++i) {
       times_[i] = t + 0.05 * i;
-      state(times_[i], states_[i]);
-      positions_[i] = eePosition(times_[i]);
+      state(times_[i] - offset, states_[i]);
+      positions_[i] = eePosition(times_[i] - offset);
       quats_[i] = quat0_;
     }
     ref.setStateInput(times_, states_, inputs_);
@@ -139,7 +145,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   truth->body_inertia[3 * base_body] *= o.profile.base_mass_scale;
   truth->body_inertia[3 * base_body + 1] *= o.profile.base_mass_scale;
   truth->body_inertia[3 * base_body + 2] *= o.profile.base_mass_scale;
-  for (int i = 0; i < 3; ++i) truth->body_ipos[3 * base_body + i] += o.profile.base_com_offset[i];
+  for (int i = 0; i < 3; ++i)
+    truth->body_ipos[3 * base_body + i] += o.profile.base_com_offset[i];
   const MjDataPtr d = makeData(truth.get());
   const BallbotTruthState state(truth.get(), robot);
   for (int k = 0; k < nu; ++k)
@@ -150,7 +157,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   const double dt = truth->opt.timestep;
   const int mpc_every = std::max(1, static_cast<int>(std::lround(sc.mpc_period / dt)));
   const int log_every = std::max(1, static_cast<int>(std::lround(sc.log_period / dt)));
-  const long steps = std::lround(sc.duration / dt);
+  const long steps = std::lround((sc.settle_time + sc.duration) / dt);
 
   // Initial state and references.
   const auto& w = robot.omniwheels();
@@ -168,7 +175,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   model::forwardKinematics(robot, kin, x_up.head(nv));
   const model::FramePose pose0 = model::framePose(robot, kin, grasp);
   const Eigen::Quaterniond q0(pose0.rotation);
-  TaskReference task(sc, robot, x0, pose0.translation, Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()));
+  TaskReference task(sc, robot, x0, pose0.translation,
+                     Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()));
 
   ocp::RobotProblemSettings weights = ocp::defaultRobotProblemSettings(robot);
   if (sc.task == TaskType::kReach) {
@@ -183,15 +191,23 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     }
   }
   const ocp::OptimalControlProblem problem = ocp::makeRobotProblem(robot, weights);
+  auto* robot_dynamics = dynamic_cast<ocp::RobotDynamics*>(problem.dynamics.get());
+  std::unique_ptr<interaction::MomentumObserver> observer;
+  if (sc.offset_observer_gain > 0.0)
+    observer = std::make_unique<interaction::MomentumObserver>(robot, sc.offset_observer_gain);
+  Eigen::VectorXd offset = Eigen::VectorXd::Zero(nv);
   ocp::Reference ref(nx, nu, 128);
   const double span = o.mpc.grid.horizon() + 0.1;
-  task.fill(0.0, span, ref);
+  const double settle = sc.settle_time;
+  task.fill(0.0, settle, span, ref);
 
   MeasurementModel sensors(robot, o.profile, o.seed);
   std::unique_ptr<mpc::Mpc> sync_mpc;
   std::unique_ptr<mpc::MpcThread> rt_mpc;
   if (o.realtime)
-    rt_mpc = std::make_unique<mpc::MpcThread>(problem, o.mpc, ref, sc.mpc_period);
+    rt_mpc = std::make_unique<mpc::MpcThread>(
+        problem, o.mpc, ref, sc.mpc_period,
+        [robot_dynamics](const Eigen::VectorXd& f) { robot_dynamics->setExternalForce(f); }, nv);
   else
     sync_mpc = std::make_unique<mpc::Mpc>(problem, o.mpc);
   mpc::Policy active, pending;
@@ -199,11 +215,16 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
 
   // Log header.
   log << "time";
-  for (int i = 0; i < nv; ++i) log << ",q_" << robot.dof(i).name;
-  for (int i = 0; i < nv; ++i) log << ",v_" << robot.dof(i).name;
-  for (int i = 0; i < nv; ++i) log << ",ref_q_" << robot.dof(i).name;
-  for (int i = 0; i < nv; ++i) log << ",ref_v_" << robot.dof(i).name;
-  for (int k = 0; k < nu; ++k) log << ",u_" << robot.input(k).name;
+  for (int i = 0; i < nv; ++i)
+    log << ",q_" << robot.dof(i).name;
+  for (int i = 0; i < nv; ++i)
+    log << ",v_" << robot.dof(i).name;
+  for (int i = 0; i < nv; ++i)
+    log << ",ref_q_" << robot.dof(i).name;
+  for (int i = 0; i < nv; ++i)
+    log << ",ref_v_" << robot.dof(i).name;
+  for (int k = 0; k < nu; ++k)
+    log << ",u_" << robot.input(k).name;
   log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status\n";
   timing << "time,solve_ms,status,iterations,cost\n";
   log.precision(9);
@@ -218,22 +239,33 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   const char* last_status = "none";
   double ee_sq = 0.0;
   long ee_n = 0;
-  const Eigen::Vector2d start(x0[w.dof_x], x0[w.dof_y]);
+  Eigen::Vector2d start(x0[w.dof_x], x0[w.dof_y]);
+  bool task_started = false;
   const Eigen::Vector2d path = sc.goal - start;
   const auto wall_start = Clock::now();
   for (long step = 0; step <= steps; ++step) {
     const double t = step * dt;
     state.read(truth.get(), d.get(), x);
+    const double tau = t - settle;  // task clock
     const double tilt = tiltDeg(robot, x);
-    r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);
     const Eigen::Vector2d ball(x[w.dof_x], x[w.dof_y]);
-    r.drift = std::max(r.drift, (ball - start).norm());
-    if (sc.task == TaskType::kDrive && path.norm() > 0)
-      r.overshoot = std::max(r.overshoot, (ball - sc.goal).dot(path.normalized()));
+    if (!task_started && tau >= -1e-12) {
+      task_started = true;
+      start = ball;
+    }
+    if (task_started) {
+      r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);
+      r.drift = std::max(r.drift, (ball - start).norm());
+      if (sc.task == TaskType::kDrive && path.norm() > 0)
+        r.overshoot = std::max(r.overshoot, (ball - sc.goal).dot(path.normalized()));
+    } else {
+      r.settle_max_tilt_deg = std::max(r.settle_max_tilt_deg, tilt);
+      r.settle_drift = std::max(r.settle_drift, (ball - start).norm());
+    }
     model::forwardKinematics(robot, kin, x.head(nv));
     const Eigen::Vector3d ee = model::framePose(robot, kin, grasp).translation;
-    const Eigen::Vector3d ee_ref = task.eePosition(t);
-    if (task.reaching(t)) {
+    const Eigen::Vector3d ee_ref = task.eePosition(tau);
+    if (task.reaching(tau)) {
       const double e = (ee - ee_ref).norm();
       ee_sq += e * e;
       ++ee_n;
@@ -249,14 +281,24 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       break;
     }
     sensors.measureState(x, xm);
+    if (observer) {
+      if (step == 0) {
+        observer->reset(xm.head(nv), xm.tail(nv));
+      } else {
+        model::actuationForce(robot, kin, xm.head(nv), queue.front(), false);
+        observer->update(dt, xm.head(nv), xm.tail(nv), kin.actuation_force);
+        offset += (dt * sc.offset_observer_gain) * (observer->externalForce() - offset);
+      }
+    }
     // MPC update.
     if (step % mpc_every == 0) {
-      task.fill(t, span, ref);
+      task.fill(t, settle, span, ref);
       if (o.realtime) {
         rt_mpc->setReference(ref);
-        rt_mpc->postObservation(t, xm);
+        rt_mpc->postObservation(t, xm, offset);
         if (step == 0) rt_mpc->waitForUpdates(1);
       } else {
+        robot_dynamics->setExternalForce(offset);
         const auto s0 = Clock::now();
         const mpc::MpcUpdate up = sync_mpc->update(t, xm, ref);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
@@ -280,7 +322,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     const mpc::Policy& policy = o.realtime ? rt_mpc->latestPolicy() : active;
     // Control at the simulation rate.
     if (policy.evaluate(t, xm, u)) {
-      for (int k = 0; k < nu; ++k) u[k] = std::clamp(u[k], -robot.input(k).limit, robot.input(k).limit);
+      for (int k = 0; k < nu; ++k)
+        u[k] = std::clamp(u[k], -robot.input(k).limit, robot.input(k).limit);
     } else if (!policy.empty()) {
       r.fault = fmt::format("non-finite control at t = {:.3f} s", t);
       r.sim_time = t;
@@ -291,14 +334,18 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     std::rotate(queue.begin(), queue.begin() + 1, queue.end());
     queue.back() = u;
     const Eigen::VectorXd& applied = queue.front();
-    for (int k = 0; k < nu; ++k) d->ctrl[k] = applied[k];
+    for (int k = 0; k < nu; ++k)
+      d->ctrl[k] = applied[k];
     if (wrist_servo >= 0) d->ctrl[wrist_servo] = 0.0;
     if (step % log_every == 0) {
-      task.state(t, xr);
+      task.state(tau, xr);
       log << t;
-      for (int i = 0; i < nx; ++i) log << ',' << x[i];
-      for (int i = 0; i < nx; ++i) log << ',' << xr[i];
-      for (int k = 0; k < nu; ++k) log << ',' << applied[k];
+      for (int i = 0; i < nx; ++i)
+        log << ',' << x[i];
+      for (int i = 0; i < nx; ++i)
+        log << ',' << xr[i];
+      for (int k = 0; k < nu; ++k)
+        log << ',' << applied[k];
       log << ',' << ee.x() << ',' << ee.y() << ',' << ee.z() << ',' << ee_ref.x() << ','
           << ee_ref.y() << ',' << ee_ref.z() << ',' << tilt << ','
           << (o.realtime ? "async" : last_status) << '\n';
@@ -312,7 +359,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     }
     if (o.realtime)
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
-                                                      std::chrono::duration<double>(t + dt)));
+                                                     std::chrono::duration<double>(t + dt)));
   }
   r.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   r.real_time_factor = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
@@ -320,13 +367,18 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     r.mpc_updates = rt_mpc->updates();
     r.mpc_failures = rt_mpc->failures();
     r.overruns = rt_mpc->overruns();
+    r.solve_ms_p50 = rt_mpc->solveTimePercentile(0.5);
+    r.solve_ms_p99 = rt_mpc->solveTimePercentile(0.99);
+    r.solve_ms_max = rt_mpc->maxSolveTime();
   } else {
     for (double ms : solve_ms)
       if (ms > 1e3 * sc.mpc_period) ++r.overruns;
   }
-  r.solve_ms_p50 = percentile(solve_ms, 0.5);
-  r.solve_ms_p99 = percentile(solve_ms, 0.99);
-  r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  if (!o.realtime) {
+    r.solve_ms_p50 = percentile(solve_ms, 0.5);
+    r.solve_ms_p99 = percentile(solve_ms, 0.99);
+    r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  }
   r.ee_rmse = ee_n ? std::sqrt(ee_sq / ee_n) : 0.0;
   log.flush();
   timing.flush();
@@ -339,19 +391,22 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
     warnings += (i ? ", \"" : "\"") + r.sim_warnings[i] + "\"";
   warnings += "]";
   return fmt::format(
-      "{{\n  \"scenario\": \"{}\",\n  \"task\": \"{}\",\n  \"profile\": \"{}\",\n  \"mode\": \"{}\",\n"
+      "{{\n  \"scenario\": \"{}\",\n  \"task\": \"{}\",\n  \"profile\": \"{}\",\n  \"mode\": "
+      "\"{}\",\n"
       "  \"seed\": {},\n  \"success\": {},\n  \"fell\": {},\n  \"fault\": \"{}\",\n"
       "  \"max_tilt_deg\": {:.4f},\n  \"sim_warnings\": {},\n"
       "  \"mpc_solve_ms\": {{\"p50\": {:.4f}, \"p99\": {:.4f}, \"max\": {:.4f}}},\n"
       "  \"mpc_updates\": {},\n  \"mpc_failures\": {},\n  \"overruns\": {},\n"
       "  \"sim_time_s\": {:.4f},\n  \"wall_time_s\": {:.4f},\n  \"real_time_factor\": {:.3f},\n"
-      "  \"drift_m\": {:.5f},\n  \"final_error_m\": {:.5f},\n  \"overshoot_m\": {:.5f},\n"
+      "  \"settle_time_s\": {:.3f},\n  \"settle_max_tilt_deg\": {:.4f},\n"
+      "  \"settle_drift_m\": {:.5f},\n  \"drift_m\": {:.5f},\n  \"final_error_m\": {:.5f},\n  "
+      "\"overshoot_m\": {:.5f},\n"
       "  \"ee_rmse_m\": {:.5f},\n  \"ee_max_error_m\": {:.5f}\n}}\n",
       o.scenario.name, toString(o.scenario.task), o.profile.name, o.realtime ? "realtime" : "sync",
       o.seed, r.succeeded(), r.fell, r.fault, r.max_tilt_deg, warnings, r.solve_ms_p50,
       r.solve_ms_p99, r.solve_ms_max, r.mpc_updates, r.mpc_failures, r.overruns, r.sim_time,
-      r.wall_time, r.real_time_factor, r.drift, r.final_error, r.overshoot, r.ee_rmse,
-      r.ee_max_error);
+      r.wall_time, r.real_time_factor, o.scenario.settle_time, r.settle_max_tilt_deg,
+      r.settle_drift, r.drift, r.final_error, r.overshoot, r.ee_rmse, r.ee_max_error);
 }
 
 }  // namespace aimpc::sim

@@ -21,7 +21,8 @@ MeasurementModel::MeasurementModel(const model::RobotModel& planning, const SimP
     }
   }
   std::uniform_int_distribution<int> sign(0, 1);
-  for (int k = 0; k < planning.nu(); ++k) bias_[k] = (sign(rng_) ? 1.0 : -1.0) * p.torque_bias;
+  for (int k = 0; k < planning.nu(); ++k)
+    bias_[k] = (sign(rng_) ? 1.0 : -1.0) * p.torque_bias;
 }
 
 void MeasurementModel::measureState(const Eigen::Ref<const Eigen::VectorXd>& x_true,

@@ -1,4 +1,5 @@
-// Forward dynamics of paper eq. 7a without environment: qddot = M(q)^-1 (S^T(q) u - n(q, v)),
+// Forward dynamics of paper eq. 7a without environment:
+// qddot = M(q)^-1 (S^T(q) u + f_ext - n(q, v)), f_ext = data.external_force (constant, default 0),
 // and its exact first derivatives (the state-space flow f(x, u) = [v; qddot] of eq. 3).
 // Derivatives from the identity ID(q, v, qddot) = S^T(q) u:
 //   dqddot/dq = M^-1 (d(S^T u)/dq - dID/dq),  dqddot/dv = -M^-1 dID/dv,  dqddot/du = M^-1 S^T.

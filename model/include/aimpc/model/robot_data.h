@@ -44,7 +44,10 @@ struct RobotData {
   Eigen::MatrixXd dactuation_dq;                // d(S^T(q) u)/dq (nv x nv)
   Eigen::MatrixXd mass_factor;           // lower Cholesky factor L of M = L L^T (forwardDynamics)
   Eigen::VectorXd mass_factor_inv_diag;  // 1 / L(i, i)
-  Eigen::VectorXd qdd;                   // forward dynamics result [rad/s^2]
+  // Constant generalized force added to the right-hand side of the forward dynamics,
+  // M qdd + n = S^T u + external_force (e.g. a model-offset estimate); zero unless set.
+  Eigen::VectorXd external_force;
+  Eigen::VectorXd qdd;  // forward dynamics result [rad/s^2]
   // [dqdd/dq, dqdd/dv, dqdd/du] (nv x (2 nv + nu)), row-major for the multi-column Cholesky
   // solve; read it through the three views below.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rhs;

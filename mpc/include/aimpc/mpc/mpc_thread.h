@@ -7,8 +7,10 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 #include "aimpc/mpc/mpc.h"
 #include "aimpc/mpc/policy_exchange.h"
@@ -17,21 +19,31 @@ namespace aimpc::mpc {
 
 class MpcThread {
  public:
+  // Applies model parameters (posted with an observation) in the MPC thread, between updates.
+  using ParameterSetter = std::function<void(const Eigen::VectorXd&)>;
   // The problem must outlive the runner. period [s]: the intended MPC period (overrun check).
+  // parameter_size: length of the parameter vector posted with observations (0 = none).
   MpcThread(const ocp::OptimalControlProblem& problem, MpcSettings settings,
-            const ocp::Reference& initial_reference, double period);
+            const ocp::Reference& initial_reference, double period,
+            ParameterSetter setter = nullptr, int parameter_size = 0);
   ~MpcThread();
   MpcThread(const MpcThread&) = delete;
   MpcThread& operator=(const MpcThread&) = delete;
 
   // Control side (never waits for a solve).
   void postObservation(double t, ocp::ConstVectorRef x);
+  // The same with model parameters, handed to the setter before the update that uses x.
+  void postObservation(double t, ocp::ConstVectorRef x, ocp::ConstVectorRef parameters);
   void setReference(const ocp::Reference& ref);
   const Policy& latestPolicy() { return exchange_.latest(); }
 
   long updates() const { return updates_.load(); }
   long failures() const { return failures_.load(); }
   long overruns() const { return overruns_.load(); }
+  // Solve-time percentile [ms] (p in [0, 1]) from a 10 us histogram up to 50 ms; call after the
+  // runner is idle (e.g. after the run).
+  double solveTimePercentile(double p) const;
+  double maxSolveTime() const { return max_solve_ms_; }
   // Blocks until at least n updates finished (for start-up and tests).
   void waitForUpdates(long n);
 
@@ -44,9 +56,13 @@ class MpcThread {
   std::condition_variable cv_, done_cv_;
   bool stop_ = false, fresh_ = false, reference_changed_ = false;
   double obs_t_ = 0.0;
-  Eigen::VectorXd obs_x_, work_x_;
+  Eigen::VectorXd obs_x_, work_x_, obs_params_, work_params_;
+  ParameterSetter setter_;
+  bool params_fresh_ = false;
   ocp::Reference pending_ref_, ref_;
   std::atomic<long> updates_{0}, failures_{0}, overruns_{0};
+  std::vector<long> histogram_ = std::vector<long>(5001, 0);  // 10 us bins, last = overflow
+  double max_solve_ms_ = 0.0;
   std::thread thread_;
 };
 

@@ -14,7 +14,7 @@
 namespace aimpc::ocp {
 
 struct OptimalControlProblem {
-  std::shared_ptr<const Dynamics> dynamics;
+  std::shared_ptr<Dynamics> dynamics;  // parameters may be set between iterations
   std::vector<std::shared_ptr<const CostTerm>> running;
   std::vector<std::shared_ptr<const CostTerm>> terminal;
 };

@@ -1,5 +1,6 @@
 // Rigid-body robot dynamics as an OCP Dynamics: x = [q; v], u = actuator inputs,
-// f(x, u) = [v; M(q)^-1 (S^T(q) u - n(q, v))] (paper eq. 7a without environment terms).
+// f(x, u) = [v; M(q)^-1 (S^T(q) u + f_ext - n(q, v))] (paper eq. 7a without environment terms;
+// f_ext a constant generalized force parameter, zero by default).
 #pragma once
 
 #include "aimpc/model/robot_data.h"
@@ -20,9 +21,14 @@ class RobotDynamics : public Dynamics {
   bool linearize(DynamicsData& data, double t, ConstVectorRef x, ConstVectorRef u, VectorRef xdot,
                  MatrixRef a, MatrixRef b) const override;
   const model::RobotModel& model() const { return model_; }
+  // Constant generalized force f_ext (size nv) added to the dynamics, e.g. the momentum
+  // observer's estimate of the model offset. Set between MPC iterations, never during one.
+  void setExternalForce(const Eigen::Ref<const Eigen::VectorXd>& f) { external_force_ = f; }
+  const Eigen::VectorXd& externalForce() const { return external_force_; }
 
  private:
   const model::RobotModel& model_;
+  Eigen::VectorXd external_force_ = Eigen::VectorXd::Zero(model_.nv());
 };
 
 }  // namespace aimpc::ocp

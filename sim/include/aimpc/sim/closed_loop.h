@@ -33,16 +33,18 @@ struct RunOptions {
 
 struct RunSummary {
   bool fell = false;
-  std::string fault;                  // "" or what ended the run early
+  std::string fault;  // "" or what ended the run early
   std::vector<std::string> sim_warnings;
-  double max_tilt_deg = 0.0;
+  double max_tilt_deg = 0.0;                                       // after the settle phase
   double sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;  // [s], [s], sim / wall
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   long mpc_updates = 0, mpc_failures = 0, overruns = 0;
-  // task metrics [m]
-  double drift = 0.0;            // balance: largest distance of the ball from its start
-  double final_error = 0.0;      // drive: |ball - goal| at the end
-  double overshoot = 0.0;        // drive: largest travel beyond the goal along the path
+  // during the settle phase (not part of the task metrics)
+  double settle_max_tilt_deg = 0.0, settle_drift = 0.0;  // [deg], [m]
+  // task metrics [m], from the end of the settle phase
+  double drift = 0.0;                        // balance: largest distance of the ball from its start
+  double final_error = 0.0;                  // drive: |ball - goal| at the end
+  double overshoot = 0.0;                    // drive: largest travel beyond the goal along the path
   double ee_rmse = 0.0, ee_max_error = 0.0;  // reach: grasp point vs its reference line
   bool succeeded() const { return !fell && fault.empty(); }
 };

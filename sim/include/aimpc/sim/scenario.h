@@ -13,23 +13,31 @@ enum class TaskType { kBalance, kDrive, kReach };
 struct Scenario {
   std::string name = "balance";
   TaskType task = TaskType::kBalance;
-  double duration = 20.0;                                   // [s]
-  Eigen::Vector3d initial_arm{0.0, 0.3, 0.6};               // [rad] shoulder yaw, pitch, elbow
-  double initial_pitch = 0.0, initial_roll = 0.0;           // [rad] base tilt at t = 0
+  double duration = 20.0;                          // [s]
+  Eigen::Vector3d initial_arm{0.0, 0.3, 0.6};      // [rad] shoulder yaw, pitch, elbow
+  double initial_pitch = 0.0, initial_roll = 0.0;  // [rad] base tilt at t = 0
   // drive: the base moves from the origin to `goal` along a quintic in `move_time`
-  Eigen::Vector2d goal{1.0, 0.0};                           // [m] world x, y
-  double move_time = 4.0;                                   // [s]
+  Eigen::Vector2d goal{1.0, 0.0};  // [m] world x, y
+  double move_time = 4.0;          // [s]
   // reach: the grasp point moves by `reach_offset` (world) and back along a straight line,
   // out in reach_period / 2 and back in reach_period / 2, starting at reach_start
-  Eigen::Vector3d reach_offset{0.3, 0.0, 0.0};              // [m]
-  double reach_period = 6.0, reach_start = 1.0;             // [s]
-  double ee_position_weight = 2.0e4;                        // [1/m^2]
-  double ee_orientation_weight = 50.0;                      // [-]
+  Eigen::Vector3d reach_offset{0.3, 0.0, 0.0};   // [m]
+  double reach_period = 6.0, reach_start = 1.0;  // [s]
+  double ee_position_weight = 1.0e5;             // [1/m^2]
+  double ee_orientation_weight = 50.0;           // [-]
   // closed loop
-  double mpc_period = 0.005;                                // [s] between MPC updates
-  double mpc_latency = 0.0;                                 // [s] solve-to-apply delay (sync)
-  double log_period = 0.01;                                 // [s] between log.csv rows
-  double fall_tilt_deg = 30.0;                              // [deg] a tilt beyond this is a fall
+  double mpc_period = 0.005;    // [s] between MPC updates
+  double mpc_latency = 0.0;     // [s] solve-to-apply delay (sync)
+  double log_period = 0.01;     // [s] between log.csv rows
+  double fall_tilt_deg = 30.0;  // [deg] a tilt beyond this is a fall
+  // Model-offset compensation: a momentum observer on the commanded torques estimates the
+  // generalized force the planning model misses (mass / COM errors) and the MPC adds it to its
+  // dynamics; the bandwidth of the observer and of a second low-pass [1/s], 0 = off.
+  double offset_observer_gain = 0.0;
+  // The run starts with the robot balancing at its initial state for settle_time [s] (as a real
+  // robot is switched on before it is given a task); the task clock and all metrics start after
+  // it, measured from the state reached then. 0 = none.
+  double settle_time = 0.0;
 };
 
 const char* toString(TaskType t);

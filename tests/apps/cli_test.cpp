@@ -1,0 +1,155 @@
+// `aimpc run` end to end: bad input is rejected before anything runs, with exit code 2 and a
+// message naming the key path and the file line; a good run writes its four files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#ifndef AIMPC_BINARY
+#error "AIMPC_BINARY must point at the aimpc executable"
+#endif
+#ifndef AIMPC_CONFIG_DIR
+#error "AIMPC_CONFIG_DIR must point at config/"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result aimpc(const std::string& args) {
+  const std::string cmd = std::string(AIMPC_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+    out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The shipped drive scenario with one line replaced (or appended when `from` is empty).
+std::string variant(const std::string& from, const std::string& to) {
+  std::string s = readFile(fs::path(AIMPC_CONFIG_DIR) / "scenarios" / "drive.yaml");
+  if (from.empty()) return s + to;
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+class BadScenario : public ::testing::Test {
+ protected:
+  Result runWith(const std::string& yaml) {
+    const fs::path file = dir_ / "scenario.yaml";
+    std::ofstream(file) << yaml;
+    return aimpc("run --scenario " + file.string() + " --out " + (dir_ / "out").string());
+  }
+  void expectRejected(const std::string& yaml, const std::string& message) {
+    const Result r = runWith(yaml);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << "output: " << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing may run or be written";
+  }
+  fs::path dir_ = fs::path(::testing::TempDir()) /
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  void SetUp() override {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+};
+
+TEST_F(BadScenario, UnknownKey) {
+  expectRejected(variant("  move_time: 4.0", "  move_time: 4.0\n  movetime: 3.0"),
+                 "scenario.yaml:12: drive.movetime: unknown key (did you mean 'move_time'?)");
+}
+
+TEST_F(BadScenario, MissingKey) {
+  expectRejected(
+      variant(
+          "  move_time: 4.0             # [s] rest-to-rest quintic from the start to the goal\n",
+          ""),
+      "scenario.yaml:9: drive.move_time: missing key");
+}
+
+TEST_F(BadScenario, MistypedValue) {
+  expectRejected(variant("duration: 8.0", "duration: eight"),
+                 "scenario.yaml:4: duration: expected a number, got 'eight'");
+}
+
+TEST_F(BadScenario, NonFiniteValue) {
+  expectRejected(variant("  move_time: 4.0", "  move_time: .nan"),
+                 "scenario.yaml:11: drive.move_time: must be finite");
+}
+
+TEST_F(BadScenario, OutOfRange) {
+  expectRejected(variant("  fall_tilt_deg: 30.0", "  fall_tilt_deg: 120.0"),
+                 "loop.fall_tilt_deg: must be in (0, 90], got 120");
+}
+
+TEST_F(BadScenario, WrongListLength) {
+  expectRejected(variant("  goal: [1.0, 0.0]", "  goal: [1.0, 0.0, 2.0]"), "drive.goal:");
+}
+
+TEST_F(BadScenario, MalformedYaml) {
+  expectRejected("name: drive\ntask: [drive\n", "scenario.yaml:");
+}
+
+TEST_F(BadScenario, SectionOfAnotherTask) {
+  expectRejected(variant("", "reach:\n  period: 3.0\n"), "reach: unknown key");
+}
+
+TEST(Cli, MissingScenarioFileAndBadFlags) {
+  Result r = aimpc("run --scenario /nonexistent/x.yaml --out /tmp/aimpc_cli_never");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/x.yaml"), std::string::npos) << r.output;
+  r = aimpc("run --scenario drive --profile lab --out /tmp/aimpc_cli_never");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--profile"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists("/tmp/aimpc_cli_never"));
+}
+
+TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {
+  const fs::path out = fs::path(::testing::TempDir()) / "cli_good_run";
+  fs::remove_all(out);
+  const Result r = aimpc("run --scenario drive --duration 0.5 --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"effective_config.yaml", "log.csv", "timing.csv", "summary.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const std::string summary = readFile(out / "summary.json");
+  for (const char* key : {"\"fell\": false", "\"max_tilt_deg\"", "\"sim_warnings\": []",
+                          "\"mpc_solve_ms\"", "\"overruns\"", "\"real_time_factor\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  // log.csv: time first, strictly increasing.
+  std::istringstream log(readFile(out / "log.csv"));
+  std::string line;
+  std::getline(log, line);
+  EXPECT_EQ(line.rfind("time,", 0), 0u);
+  double last = -1.0;
+  int rows = 0;
+  while (std::getline(log, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GT(t, last);
+    last = t;
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  // effective_config.yaml loads again as the same scenario.
+  EXPECT_NE(readFile(out / "effective_config.yaml").find("move_time"), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,92 @@
+// The MPC balancing, driving and reaching with the truth model in MuJoCo (synchronous mode),
+// in the `sim` and `hardware` profiles, with the acceptance figures; reproducibility.
+#include "aimpc/sim/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "aimpc/config/mpc_settings.h"
+#include "aimpc/config/scenario.h"
+
+namespace aimpc::sim {
+namespace {
+
+RunOptions options(const std::string& scenario, const std::string& profile, unsigned seed = 1) {
+  RunOptions o;
+  o.scenario = config::readScenario(config::loadYamlFile(config::scenarioPath(scenario)).root());
+  o.mpc =
+      config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
+  o.profile = simProfile(profile);
+  o.seed = seed;
+  return o;
+}
+
+RunSummary run(const RunOptions& o) {
+  std::ostringstream log, timing;
+  const RunSummary r = runClosedLoop(o, log, timing);
+  std::cout << summaryJson(o, r);
+  return r;
+}
+
+class ClosedLoop : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ClosedLoop, BalanceHoldsPositionUpright) {
+  const RunSummary r = run(options("balance", GetParam()));
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_TRUE(r.sim_warnings.empty());
+  EXPECT_LT(r.max_tilt_deg, 2.0);
+  EXPECT_LT(r.drift, 0.01);
+  EXPECT_NEAR(r.sim_time, 24.0, 1e-9);
+  EXPECT_GT(r.real_time_factor, 1.0);
+}
+
+TEST_P(ClosedLoop, DriveMovesOneMetreAndStops) {
+  const RunSummary r = run(options("drive", GetParam()));
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_LT(r.final_error, 0.02);
+  EXPECT_LT(r.overshoot, 0.10);
+  EXPECT_GT(r.drift, 0.9);  // it really drove
+}
+
+TEST_P(ClosedLoop, ReachTracksTheLine) {
+  const RunSummary r = run(options("reach", GetParam()));
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_LT(r.ee_rmse, 0.01);
+  EXPECT_GT(r.ee_rmse, 0.0);  // the metric was collected
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, ClosedLoop, ::testing::Values("sim", "hardware"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(ClosedLoopDeterminism, SameSeedGivesByteIdenticalLog) {
+  RunOptions o = options("drive", "hardware", 7);
+  o.scenario.duration = 1.0;
+  std::ostringstream a, b, c, ta, tb, tc;
+  runClosedLoop(o, a, ta);
+  runClosedLoop(o, b, tb);
+  EXPECT_GT(a.str().size(), 1000u);
+  EXPECT_EQ(a.str(), b.str());
+  o.seed = 8;
+  runClosedLoop(o, c, tc);
+  EXPECT_NE(a.str(), c.str());  // the noise does depend on the seed
+}
+
+TEST(ClosedLoopFaults, AFallEndsTheRunAndKeepsTheLog) {
+  RunOptions o = options("balance", "sim");
+  o.scenario.duration = 2.0;
+  o.scenario.settle_time = 0.0;
+  o.scenario.initial_pitch = 0.3;  // 17 deg: recoverable, but beyond the 10 deg limit below
+  o.scenario.fall_tilt_deg = 10.0;
+  std::ostringstream log, timing;
+  const RunSummary r = runClosedLoop(o, log, timing);
+  ASSERT_TRUE(r.fell);
+  EXPECT_FALSE(r.succeeded());
+  EXPECT_LT(r.sim_time, 0.01);
+  EXPECT_NE(r.fault.find("fell over"), std::string::npos) << r.fault;
+  EXPECT_NE(log.str().find('\n'), std::string::npos);  // what was logged is kept
+}
+
+}  // namespace
+}  // namespace aimpc::sim
