@@ -38,12 +38,14 @@ bool MomentumObserver::update(double dt, const Eigen::Ref<const Eigen::VectorXd>
                               const Eigen::Ref<const Eigen::VectorXd>& tau_act) {
   if (!(dt > 0.0) || !q.allFinite() || !v.allFinite() || !tau_act.allFinite()) return false;
   if (!started_) reset(q, v);
-  // Integrate over the step with the previous step's beta and r (forward Euler).
-  integral_ += (beta_ + tau_act + r_) * dt;
-  p_.noalias() = model::massMatrix(model_, data_, q) * v;
-  r_ = gain_ * (p_ - p0_ - integral_);
+  // Integrate over the step: beta = C^T v - g by the trapezoidal rule (it is known at both ends),
+  // tau_act as applied over the step, r from the start of the step.
+  integral_ += (0.5 * beta_ + tau_act + r_) * dt;
   beta_ = model::coriolisTransposeVelocity(model_, data_, q, v);
   beta_ -= model::gravityForces(model_, data_, q);
+  integral_ += (0.5 * dt) * beta_;
+  p_.noalias() = model::massMatrix(model_, data_, q) * v;
+  r_ = gain_ * (p_ - p0_ - integral_);
   return r_.allFinite();
 }
 

@@ -277,7 +277,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     }
     if (step == steps || r.fell) {
       r.sim_time = t;
-      r.final_error = (ball - sc.goal).norm();
+      r.final_error = sc.task == TaskType::kDrive ? (ball - sc.goal).norm() : 0.0;
       break;
     }
     sensors.measureState(x, xm);
