@@ -225,13 +225,14 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     log << ",ref_v_" << robot.dof(i).name;
   for (int k = 0; k < nu; ++k)
     log << ",u_" << robot.input(k).name;
+  for (int k = 0; k < nu; ++k) log << ",tau_meas_" << robot.input(k).name;
   log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status\n";
   timing << "time,solve_ms,status,iterations,cost\n";
   log.precision(9);
   timing.precision(9);
 
   RunSummary r;
-  Eigen::VectorXd x(nx), xm(nx), u(nu), xr(nx);
+  Eigen::VectorXd x(nx), xm(nx), u(nu), xr(nx), tau_meas(nu);
   const int lat = std::max(0, o.profile.actuation_latency_ticks);
   std::vector<Eigen::VectorXd> queue(lat + 1, Eigen::VectorXd::Zero(nu));
   std::vector<double> solve_ms;
