@@ -10,7 +10,8 @@ add_library(aimpc_model
   src/euler_zyx.cpp
   src/actuation.cpp
   src/forward_dynamics.cpp
-  src/generalized_momentum.cpp)
+  src/generalized_momentum.cpp
+  src/environment_dynamics.cpp)
 target_include_directories(aimpc_model PUBLIC include PRIVATE src)
 target_link_libraries(aimpc_model PUBLIC Eigen3::Eigen)
 add_library(aimpc::model ALIAS aimpc_model)

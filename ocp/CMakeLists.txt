@@ -7,7 +7,8 @@ add_library(aimpc_ocp
   src/relaxed_barrier.cpp
   src/box_soft_constraint.cpp
   src/problem.cpp
-  src/robot_problem.cpp)
+  src/robot_problem.cpp
+  src/robot_environment_dynamics.cpp)
 target_include_directories(aimpc_ocp PUBLIC include)
 target_link_libraries(aimpc_ocp PUBLIC aimpc::model)
 add_library(aimpc::ocp ALIAS aimpc_ocp)

@@ -34,6 +34,12 @@ RobotData::RobotData(const RobotModel& model)
       mass_factor_inv_diag(Eigen::VectorXd::Zero(model.nv())),
       external_force(Eigen::VectorXd::Zero(model.nv())),
       qdd(Eigen::VectorXd::Zero(model.nv())),
+      env_jacobian(Eigen::MatrixXd::Zero(3, model.nv())),
+      env_jacobian_r(Eigen::MatrixXd::Zero(3, model.nv())),
+      env_n(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
+      env_j(Eigen::VectorXd::Zero(model.nv())),
+      env_dlambda_dq(Eigen::VectorXd::Zero(model.nv())),
+      env_dlambda_dv(Eigen::VectorXd::Zero(model.nv())),
       rhs(model.nv(), 2 * model.nv() + model.nu()) {}
 
 }  // namespace aimpc::model

@@ -1,0 +1,132 @@
+#include "aimpc/model/environment_dynamics.h"
+
+#include <cmath>
+#include <limits>
+
+#include "aimpc/model/actuation.h"
+#include "aimpc/model/frame_kinematics.h"
+#include "dense_cholesky.h"
+#include "passes.h"
+
+namespace aimpc::model {
+namespace {
+
+bool valid(const RobotModel& model, const EnvironmentParameters& e) {
+  return e.frame >= 0 && e.frame < model.nframes() && std::isfinite(e.mass) && e.mass >= 0 &&
+         std::isfinite(e.damping) && e.damping >= 0 && std::isfinite(e.stiffness) &&
+         e.stiffness >= 0 && std::isfinite(e.static_force) && std::isfinite(e.equilibrium) &&
+         e.direction.allFinite() && std::abs(e.direction.norm() - 1.0) < 1e-9 &&
+         e.virtual_force.allFinite();
+}
+
+// Kinematics, bias, M, the frame terms, Mt = M + m j j^T, its factor and qdd.
+bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters& e,
+           ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, bool with_derivative) {
+  if (!valid(model, e)) {
+    data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
+  detail::kinematicsPass(model, data, q);
+  detail::velocityPass(model, data, v);
+  detail::accelerationPass(model, data, &v, nullptr, true);
+  data.bias = data.tau;
+  detail::compositePass(model, data, with_derivative);
+  detail::massMatrixFromComposite(model, data);
+  frameJacobians(model, data, e.frame, data.env_jacobian, data.env_jacobian_r);
+  data.env_j.noalias() = data.env_jacobian.transpose() * e.direction;
+  const FramePose pose = framePose(model, data, e.frame);
+  const double c = e.direction.dot(frameBiasAcceleration(model, data, e.frame).linear);
+  const double x = e.direction.dot(pose.translation), xdot = data.env_j.dot(v);
+  const double lambda0 =
+      e.mass * c + e.damping * xdot + e.stiffness * (x - e.equilibrium) + e.static_force;
+  // Mt into mass_matrix (dID/da of the augmented system).
+  data.mass_matrix.noalias() += e.mass * data.env_j * data.env_j.transpose();
+  if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
+    data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
+  actuationForce(model, data, q, u, with_derivative);
+  data.qdd = data.actuation_force + data.external_force - data.bias;
+  data.qdd.noalias() -= data.env_jacobian.transpose() * e.virtual_force;
+  data.qdd -= lambda0 * data.env_j;
+  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
+  data.env_lambda = lambda0 + e.mass * data.env_j.dot(data.qdd);
+  return data.qdd.allFinite();
+}
+
+}  // namespace
+
+bool environmentForwardDynamics(const RobotModel& model, RobotData& data,
+                                const EnvironmentParameters& env, ConstVectorRef q,
+                                ConstVectorRef v, ConstVectorRef u) {
+  return solve(model, data, env, q, v, u, false);
+}
+
+bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& data,
+                                           const EnvironmentParameters& e, ConstVectorRef q,
+                                           ConstVectorRef v, ConstVectorRef u) {
+  if (!solve(model, data, e, q, v, u, true)) return false;
+  const int nv = model.nv(), nu = model.nu();
+  const ConstVectorRef qdd(data.qdd);
+  detail::accelerationPass(model, data, &v, &qdd, true);
+  detail::inverseDynamicsDerivativePairs(model, data);
+
+  // Environment terms along the chain of the frame's ancestors.
+  const int k = model.frame(e.frame).parent_dof;
+  Vector6d root;
+  detail::rootAcceleration(model, true, root);
+  const Eigen::Vector3d p = framePose(model, data, e.frame).translation;
+  const Vector6d& vk = data.velocity[k];
+  const Vector6d ak = data.acceleration[k] - root;  // without gravity: the classical part
+  const Eigen::Vector3d w = vk.head<3>(), vo = vk.tail<3>();
+  const Eigen::Vector3d alpha = ak.head<3>();
+  const Eigen::Vector3d pdot = vo + w.cross(p);
+  const Eigen::Vector3d& dir = e.direction;
+  const Eigen::Vector3d force = e.virtual_force + data.env_lambda * dir;  // w of N_w
+  Vector6d fw;
+  fw.head<3>() = p.cross(force);
+  fw.tail<3>() = force;
+  data.env_n.setZero();
+  data.env_dlambda_dq.setZero();
+  data.env_dlambda_dv.setZero();
+  const Vector6d zero = Vector6d::Zero();
+  for (int j = k; j >= 0; j = model.dof(j).parent) {
+    const int pj = model.dof(j).parent;
+    const Vector6d& vp = pj < 0 ? zero : data.velocity[pj];
+    const Vector6d ap = pj < 0 ? zero : Vector6d(data.acceleration[pj] - root);
+    const Vector6d& s = data.motion_subspace[j];
+    const Eigen::Vector3d jj = s.tail<3>() + s.head<3>().cross(p);  // point Jacobian column
+    // d/dq_j
+    const Vector6d dv = crossMotion(s, vk - vp);
+    const Vector6d da = crossMotion(s, ak - ap) - crossMotion(crossMotion(s, vp), vk - vp);
+    const Eigen::Vector3d dw = dv.head<3>();
+    const Eigen::Vector3d dpdot = dv.tail<3>() + dw.cross(p) + w.cross(jj);
+    const Eigen::Vector3d dap =
+        da.tail<3>() + da.head<3>().cross(p) + alpha.cross(jj) + dw.cross(pdot) + w.cross(dpdot);
+    data.env_dlambda_dq[j] =
+        e.mass * dir.dot(dap) + e.damping * dir.dot(dpdot) + e.stiffness * dir.dot(jj);
+    // d/dqdot_j
+    const Vector6d dav = 2.0 * crossMotion(vp, s) + crossMotion(s, vk);
+    const Eigen::Vector3d dapv =
+        dav.tail<3>() + dav.head<3>().cross(p) + s.head<3>().cross(pdot) + w.cross(jj);
+    data.env_dlambda_dv[j] = e.mass * dir.dot(dapv) + e.damping * dir.dot(jj);
+    // N_w(l, j) = s_l . (J_j x w, 0) + [j <= l] s_l . (-(s_j x* F_w))
+    const Eigen::Vector3d h = jj.cross(force);
+    const Vector6d g = -crossForce(s, fw);
+    for (int l = k; l >= 0; l = model.dof(l).parent) {
+      const Vector6d& sl = data.motion_subspace[l];
+      double n = sl.head<3>().dot(h);
+      if (model.isAncestorOrSelf(j, l)) n += sl.dot(g);
+      data.env_n(l, j) = n;
+    }
+  }
+  data.rhs.leftCols(nv) = data.dactuation_dq - data.dtau_dq - data.env_n;
+  data.rhs.leftCols(nv).noalias() -= data.env_j * data.env_dlambda_dq.transpose();
+  data.rhs.middleCols(nv, nv) = -data.dtau_dv;
+  data.rhs.middleCols(nv, nv).noalias() -= data.env_j * data.env_dlambda_dv.transpose();
+  data.rhs.rightCols(nu) = data.actuation;
+  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
+  return data.rhs.allFinite();
+}
+
+}  // namespace aimpc::model

@@ -1,0 +1,118 @@
+// Robot-environment dynamics (paper eqs. 7-8): the forward dynamics satisfies the augmented
+// inverse-dynamics identity, reduces to the robot alone for a zero environment, and its exact
+// derivatives equal central finite differences on random ballbot trees and environments.
+#include "aimpc/model/environment_dynamics.h"
+
+#include <gtest/gtest.h>
+
+#include "aimpc/model/actuation.h"
+#include "aimpc/model/forward_dynamics.h"
+#include "aimpc/model/frame_kinematics.h"
+#include "aimpc/model/inverse_dynamics.h"
+#include "aimpc/model/kinematics.h"
+#include "finite_difference.h"
+#include "random_robot.h"
+
+namespace aimpc::model {
+namespace {
+
+using testing::centralDifference;
+using testing::randomRobot;
+using testing::relativeError;
+
+struct Case {
+  RobotModel model;
+  EnvironmentParameters env;
+  Eigen::VectorXd q, v, u;
+};
+
+Case makeCase(unsigned seed) {
+  Case c{RobotModel(randomRobot(seed, 3 + seed % 3, true)), {}, {}, {}, {}};
+  std::mt19937 rng(seed + 1000);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  c.env.frame = c.model.frameIndex("tip");
+  c.env.mass = 2.0 + uni(rng);
+  c.env.damping = 5.0 + 3 * uni(rng);
+  c.env.stiffness = 30.0 + 20 * uni(rng);
+  c.env.static_force = 4 * uni(rng);
+  c.env.equilibrium = 0.3 * uni(rng);
+  c.env.direction = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)).normalized();
+  c.env.virtual_force = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)) * 5;
+  const int nv = c.model.nv(), nu = c.model.nu();
+  c.q.resize(nv);
+  c.v.resize(nv);
+  c.u.resize(nu);
+  for (int i = 0; i < nv; ++i)
+    c.q[i] = 0.5 * uni(rng), c.v[i] = 1.5 * uni(rng);
+  for (int k = 0; k < nu; ++k)
+    c.u[k] = 5 * uni(rng);
+  return c;
+}
+
+TEST(EnvironmentDynamics, SatisfiesAugmentedInverseDynamicsIdentity) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    Case c = makeCase(seed);
+    RobotData d(c.model), s(c.model);
+    ASSERT_TRUE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+    const int nv = c.model.nv();
+    forwardKinematics(c.model, s, c.q, c.v);
+    Eigen::MatrixXd jp(3, nv), jr(3, nv);
+    frameJacobians(c.model, s, c.env.frame, jp, jr);
+    const Eigen::Vector3d p = framePose(c.model, s, c.env.frame).translation;
+    const Eigen::Vector3d a_p = jp * d.qdd + frameBiasAcceleration(c.model, s, c.env.frame).linear;
+    const Eigen::Vector3d& dir = c.env.direction;
+    const double lambda = c.env.mass * dir.dot(a_p) + c.env.damping * dir.dot(jp * c.v) +
+                          c.env.stiffness * (dir.dot(p) - c.env.equilibrium) + c.env.static_force;
+    EXPECT_NEAR(d.env_lambda, lambda, 1e-9);
+    Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
+    lhs += jp.transpose() * (c.env.virtual_force + lambda * dir);
+    actuationForce(c.model, s, c.q, c.u, false);
+    EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(EnvironmentDynamics, ZeroEnvironmentIsTheRobotAlone) {
+  Case c = makeCase(3);
+  c.env.mass = c.env.damping = c.env.stiffness = c.env.static_force = 0.0;
+  c.env.virtual_force.setZero();
+  RobotData a(c.model), b(c.model);
+  ASSERT_TRUE(environmentForwardDynamics(c.model, a, c.env, c.q, c.v, c.u));
+  ASSERT_TRUE(forwardDynamics(c.model, b, c.q, c.v, c.u));
+  EXPECT_LT((a.qdd - b.qdd).norm(), 1e-12);
+}
+
+TEST(EnvironmentDynamics, DerivativesMatchFiniteDifferences) {
+  for (unsigned seed = 1; seed <= 15; ++seed) {
+    const Case c = makeCase(seed);
+    RobotData d(c.model), s(c.model);
+    ASSERT_TRUE(environmentForwardDynamicsDerivatives(c.model, d, c.env, c.q, c.v, c.u));
+    const auto fq = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      environmentForwardDynamics(c.model, s, c.env, x, c.v, c.u);
+      return s.qdd;
+    };
+    const auto fv = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      environmentForwardDynamics(c.model, s, c.env, c.q, x, c.u);
+      return s.qdd;
+    };
+    const auto fu = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      environmentForwardDynamics(c.model, s, c.env, c.q, c.v, x);
+      return s.qdd;
+    };
+    EXPECT_LT(relativeError(d.dqdd_dq(), centralDifference(fq, c.q)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relativeError(d.dqdd_dv(), centralDifference(fv, c.v)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relativeError(d.dqdd_du(), centralDifference(fu, c.u)), 1e-6) << "seed " << seed;
+  }
+}
+
+TEST(EnvironmentDynamics, RejectsNegativeMassAndNonUnitDirection) {
+  Case c = makeCase(2);
+  RobotData d(c.model);
+  c.env.mass = -1.0;
+  EXPECT_FALSE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+  c.env.mass = 1.0;
+  c.env.direction *= 2.0;
+  EXPECT_FALSE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+}
+
+}  // namespace
+}  // namespace aimpc::model
