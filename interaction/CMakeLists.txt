@@ -1,4 +1,10 @@
-add_library(aimpc_interaction src/momentum_observer.cpp)
+add_library(aimpc_interaction
+  src/momentum_observer.cpp
+  src/impedance_pd.cpp
+  src/environment_kalman_filter.cpp
+  src/mrac_law.cpp
+  src/augmented_jacobian_force.cpp
+  src/interaction_controller.cpp)
 target_include_directories(aimpc_interaction PUBLIC include)
 target_link_libraries(aimpc_interaction PUBLIC aimpc::model)
 add_library(aimpc::interaction ALIAS aimpc_interaction)

@@ -51,6 +51,12 @@ sim::Scenario readScenario(const YamlNode& node) {
   s.fall_tilt_deg = loop.number("fall_tilt_deg", Range{0.0, 90.0, false, true});
   s.offset_observer_gain = loop.number("offset_observer_gain", inRange(0.0, 1000.0));
   s.settle_time = loop.number("settle_time", inRange(0.0, 60.0));
+  s.force_observer_gain = loop.numberOr("force_observer_gain", 50.0, greaterThan(0.0));
+  if (node.has("disturbance")) {
+    const YamlNode dist = node.child("disturbance");
+    s.disturbance_force = vec3(dist, "force", inRange(-1000.0, 1000.0));
+    s.disturbance_start = dist.number("start", nonNegative());
+  }
   node.finish();
   return s;
 }

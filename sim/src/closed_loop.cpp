@@ -8,6 +8,7 @@
 #include <memory>
 #include <thread>
 
+#include "aimpc/interaction/augmented_jacobian_force.h"
 #include "aimpc/interaction/momentum_observer.h"
 #include "aimpc/model/actuation.h"
 #include "aimpc/model/frame_kinematics.h"
@@ -196,6 +197,13 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   if (sc.offset_observer_gain > 0.0)
     observer = std::make_unique<interaction::MomentumObserver>(robot, sc.offset_observer_gain);
   Eigen::VectorXd offset = Eigen::VectorXd::Zero(nv);
+  interaction::MomentumObserver force_observer(robot, sc.force_observer_gain);
+  const int n_base = robot.hasOmniwheels() ? 5 : 0;
+  const int gripper_body = mj_name2id(truth.get(), mjOBJ_BODY, "gripper");
+  const int grasp_site = mj_name2id(truth.get(), mjOBJ_SITE, "grasp");
+  Eigen::MatrixXd jee(3, nv), jee_r(3, nv);
+  Eigen::Vector3d force_sum = Eigen::Vector3d::Zero(), lambda_est = Eigen::Vector3d::Zero();
+  long force_n = 0;
   ocp::Reference ref(nx, nu, 128);
   const double span = o.mpc.grid.horizon() + 0.1;
   const double settle = sc.settle_time;
@@ -225,14 +233,15 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     log << ",ref_v_" << robot.dof(i).name;
   for (int k = 0; k < nu; ++k)
     log << ",u_" << robot.input(k).name;
-  for (int k = 0; k < nu; ++k) log << ",tau_meas_" << robot.input(k).name;
+  for (int k = 0; k < nu; ++k)
+    log << ",tau_meas_" << robot.input(k).name;
   log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status\n";
   timing << "time,solve_ms,status,iterations,cost\n";
   log.precision(9);
   timing.precision(9);
 
   RunSummary r;
-  Eigen::VectorXd x(nx), xm(nx), u(nu), xr(nx), tau_meas(nu);
+  Eigen::VectorXd x(nx), xm(nx), u(nu), xr(nx), tau_meas = Eigen::VectorXd::Zero(nu);
   const int lat = std::max(0, o.profile.actuation_latency_ticks);
   std::vector<Eigen::VectorXd> queue(lat + 1, Eigen::VectorXd::Zero(nu));
   std::vector<double> solve_ms;
@@ -282,6 +291,21 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       break;
     }
     sensors.measureState(x, xm);
+    // End-effector force estimate from the measured torques of the previous tick.
+    if (step == 0) {
+      force_observer.reset(xm.head(nv), xm.tail(nv));
+    } else {
+      model::actuationForce(robot, kin, xm.head(nv), tau_meas, false);
+      force_observer.update(dt, xm.head(nv), xm.tail(nv), kin.actuation_force);
+      model::forwardKinematics(robot, kin, xm.head(nv));
+      model::frameJacobians(robot, kin, grasp, jee, jee_r);
+      if (interaction::augmentedJacobianForce(jee, force_observer.externalForce(), n_base,
+                                              lambda_est) &&
+          tau > sc.duration - 1.0) {
+        force_sum += lambda_est;
+        ++force_n;
+      }
+    }
     if (observer) {
       if (step == 0) {
         observer->reset(xm.head(nv), xm.tail(nv));
@@ -338,6 +362,16 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     for (int k = 0; k < nu; ++k)
       d->ctrl[k] = applied[k];
     if (wrist_servo >= 0) d->ctrl[wrist_servo] = 0.0;
+    sensors.measureTorques(applied, tau_meas);
+    if (gripper_body >= 0 && grasp_site >= 0) {  // disturbance at the grasp point
+      const Eigen::Vector3d f =
+          tau >= sc.disturbance_start ? sc.disturbance_force : Eigen::Vector3d::Zero();
+      const Eigen::Map<const Eigen::Vector3d> at(d->site_xpos + 3 * grasp_site);
+      const Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * gripper_body);
+      Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * gripper_body) = f;
+      Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * gripper_body + 3) = (at - com).cross(f);
+      r.ee_force_applied = f;
+    }
     if (step % log_every == 0) {
       task.state(tau, xr);
       log << t;
@@ -381,6 +415,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
   }
   r.ee_rmse = ee_n ? std::sqrt(ee_sq / ee_n) : 0.0;
+  if (force_n > 0) r.ee_force_estimate = force_sum / force_n;
   log.flush();
   timing.flush();
   return r;
@@ -402,12 +437,16 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
       "  \"settle_time_s\": {:.3f},\n  \"settle_max_tilt_deg\": {:.4f},\n"
       "  \"settle_drift_m\": {:.5f},\n  \"drift_m\": {:.5f},\n  \"final_error_m\": {:.5f},\n  "
       "\"overshoot_m\": {:.5f},\n"
-      "  \"ee_rmse_m\": {:.5f},\n  \"ee_max_error_m\": {:.5f}\n}}\n",
+      "  \"ee_rmse_m\": {:.5f},\n  \"ee_max_error_m\": {:.5f},\n"
+      "  \"ee_force_estimate_n\": [{:.4f}, {:.4f}, {:.4f}],\n"
+      "  \"ee_force_applied_n\": [{:.4f}, {:.4f}, {:.4f}]\n}}\n",
       o.scenario.name, toString(o.scenario.task), o.profile.name, o.realtime ? "realtime" : "sync",
       o.seed, r.succeeded(), r.fell, r.fault, r.max_tilt_deg, warnings, r.solve_ms_p50,
       r.solve_ms_p99, r.solve_ms_max, r.mpc_updates, r.mpc_failures, r.overruns, r.sim_time,
       r.wall_time, r.real_time_factor, o.scenario.settle_time, r.settle_max_tilt_deg,
-      r.settle_drift, r.drift, r.final_error, r.overshoot, r.ee_rmse, r.ee_max_error);
+      r.settle_drift, r.drift, r.final_error, r.overshoot, r.ee_rmse, r.ee_max_error,
+      r.ee_force_estimate.x(), r.ee_force_estimate.y(), r.ee_force_estimate.z(),
+      r.ee_force_applied.x(), r.ee_force_applied.y(), r.ee_force_applied.z());
 }
 
 }  // namespace aimpc::sim

@@ -27,7 +27,8 @@ Eigen::VectorXd estimate(const Eigen::VectorXd& f_ext, double gain, double durat
   const double dt = 0.001;
   for (int k = 0; k < static_cast<int>(duration / dt); ++k) {
     const double t = k * dt;
-    for (int i = 0; i < nu; ++i) u[i] = 0.5 * std::sin(3.0 * t + i);  // excite every joint
+    for (int i = 0; i < nu; ++i)
+      u[i] = 0.5 * std::sin(3.0 * t + i);  // excite every joint
     EXPECT_TRUE(solver::rk4Step(dyn, *data, t, x, u, dt, rk4, xn));
     x = xn;
     model::actuationForce(p.robot, p.data, x.head(nv), u, false);  // S^T u over the step

@@ -90,3 +90,26 @@ TEST(ClosedLoopFaults, AFallEndsTheRunAndKeepsTheLog) {
 
 }  // namespace
 }  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+
+// A known constant force at the gripper, applied by the truth world, is recovered by the
+// momentum observer (measured torques) plus the augmented Jacobian while the robot balances.
+TEST(ForceEstimate, RecoversAConstantForceAtTheGripper) {
+  RunOptions o = options("balance", "sim");
+  o.scenario.initial_arm = Eigen::Vector3d(0.0, 0.3, 0.6);  // away from the arm's singularity
+  o.scenario.duration = 4.0;
+  o.scenario.settle_time = 2.0;
+  o.scenario.disturbance_force = Eigen::Vector3d(6.0, -3.0, -8.0);
+  o.scenario.disturbance_start = 0.0;
+  const RunSummary r = run(o);
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_EQ(r.ee_force_applied, o.scenario.disturbance_force);
+  const double err = (r.ee_force_estimate - r.ee_force_applied).norm();
+  EXPECT_LT(err, 0.02 * r.ee_force_applied.norm())
+      << "estimate " << r.ee_force_estimate.transpose();
+}
+
+}  // namespace
+}  // namespace aimpc::sim

@@ -4,8 +4,9 @@
 // so that rdot = K_O (tau_ext - r): r is tau_ext through a first-order filter of bandwidth K_O.
 // tau_act is the generalized actuator force S^T(q) tau (measured torques for force estimation,
 // commanded torques for model-offset compensation). Discrete form at the control period: the
-// integral takes C^T v - g by the trapezoidal rule and tau_act, r as held over the step. r: the generalized force the environment (or the model
-// error) exerts ON the robot [N on slides, N m on hinges], size nv. No allocation per update.
+// integral takes C^T v - g by the trapezoidal rule and tau_act, r as held over the step. r: the
+// generalized force the environment (or the model error) exerts ON the robot [N on slides, N m on
+// hinges], size nv. No allocation per update.
 #pragma once
 
 #include "aimpc/model/robot_data.h"

@@ -11,6 +11,7 @@
 // Any MuJoCo warning ends the run as a fault naming it; a tilt beyond fall_tilt_deg is a fall.
 #pragma once
 
+#include <Eigen/Core>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -46,6 +47,10 @@ struct RunSummary {
   double final_error = 0.0;                  // drive: |ball - goal| at the end
   double overshoot = 0.0;                    // drive: largest travel beyond the goal along the path
   double ee_rmse = 0.0, ee_max_error = 0.0;  // reach: grasp point vs its reference line
+  // End-effector force ON the robot from the momentum observer (measured torques) and the
+  // augmented Jacobian, mean over the last second, and the force the truth world applied [N].
+  Eigen::Vector3d ee_force_estimate = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ee_force_applied = Eigen::Vector3d::Zero();
   bool succeeded() const { return !fell && fault.empty(); }
 };
 

@@ -38,6 +38,12 @@ struct Scenario {
   // robot is switched on before it is given a task); the task clock and all metrics start after
   // it, measured from the state reached then. 0 = none.
   double settle_time = 0.0;
+  // A force the truth world applies at the grasp point from disturbance_start on (world frame,
+  // [N]); the controller is not told. Used to check the force estimate (optional in YAML).
+  Eigen::Vector3d disturbance_force = Eigen::Vector3d::Zero();
+  double disturbance_start = 0.0;  // [s] task time
+  // Momentum observer on the MEASURED torques for the end-effector force estimate [1/s].
+  double force_observer_gain = 50.0;
 };
 
 const char* toString(TaskType t);
