@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--duration", run.duration, "simulated time [s], overrides the scenario")
       ->check(CLI::Range(1e-3, 3600.0));
   run_cmd->add_option("--mpc-config", run.mpc_config, "MPC settings (default config/mpc.yaml)");
+  run_cmd->add_option("--controller", run.controller,
+                      "interaction controller: none | pd | miac | mrac | FILE");
   run_cmd->add_option("--out", run.out, "output folder")->required();
 
   try {

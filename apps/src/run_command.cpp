@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "aimpc/config/controller_settings.h"
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
 #include "aimpc/sim/closed_loop.h"
@@ -40,12 +41,18 @@ int runCommand(const RunCommandOptions& o) {
     run.realtime = o.mode == "realtime";
     run.seed = o.seed;
     if (o.duration > 0) run.scenario.duration = o.duration;
+    std::string controller_yaml;
+    if (o.controller != "none") {
+      const config::YamlDocument cdoc = config::loadYamlFile(config::controllerPath(o.controller));
+      run.controller = config::readController(cdoc.root(), 0.001);
+      controller_yaml = "controller:\n" + indent(config::effectiveYaml(cdoc));
+    }
     effective = fmt::format(
         "# aimpc run: the configuration this run used, defaults applied\n"
         "run:\n  scenario_file: \"{}\"\n  mpc_file: \"{}\"\n  profile: \"{}\"\n  mode: \"{}\"\n"
-        "  seed: {}\n  duration: {}\nscenario:\n{}mpc:\n{}",
+        "  seed: {}\n  duration: {}\nscenario:\n{}mpc:\n{}{}",
         scenario_file, mpc_file, o.profile, o.mode, o.seed, run.scenario.duration,
-        indent(config::effectiveYaml(sdoc)), indent(config::effectiveYaml(mdoc)));
+        indent(config::effectiveYaml(sdoc)), indent(config::effectiveYaml(mdoc)), controller_yaml);
   } catch (const std::exception& e) {
     fmt::print(stderr, "aimpc run: {}\n", e.what());
     return 2;

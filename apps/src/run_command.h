@@ -12,9 +12,10 @@ struct RunCommandOptions {
   std::string profile = "sim";  // sim | hardware
   std::string mode = "sync";    // sync | realtime
   unsigned seed = 1;
-  double duration = -1.0;  // [s] overrides the scenario's when > 0
-  std::string mpc_config;  // default config/mpc.yaml
-  std::string out;         // output folder (created)
+  double duration = -1.0;           // [s] overrides the scenario's when > 0
+  std::string mpc_config;           // default config/mpc.yaml
+  std::string controller = "none";  // none | pd | miac | mrac | FILE (controller YAML)
+  std::string out;                  // output folder (created)
 };
 
 int runCommand(const RunCommandOptions& options);

@@ -52,6 +52,13 @@ sim::Scenario readScenario(const YamlNode& node) {
   s.offset_observer_gain = loop.number("offset_observer_gain", inRange(0.0, 1000.0));
   s.settle_time = loop.number("settle_time", inRange(0.0, 60.0));
   s.force_observer_gain = loop.numberOr("force_observer_gain", 50.0, greaterThan(0.0));
+  if (node.has("interaction")) {
+    const YamlNode in = node.child("interaction");
+    s.interaction_direction = vec3(in, "direction", inRange(-1.0, 1.0));
+    if (!(s.interaction_direction.norm() > 1e-6)) in.fail("direction", "must not be zero");
+    s.interaction_direction.normalize();
+    s.payload_mass = in.numberOr("payload_mass", 0.0, inRange(0.0, 20.0));
+  }
   if (node.has("disturbance")) {
     const YamlNode dist = node.child("disturbance");
     s.disturbance_force = vec3(dist, "force", inRange(-1000.0, 1000.0));

@@ -15,6 +15,7 @@
 #include "aimpc/model/kinematics.h"
 #include "aimpc/mpc/mpc_thread.h"
 #include "aimpc/ocp/robot_dynamics.h"
+#include "aimpc/ocp/robot_environment_dynamics.h"
 #include "aimpc/ocp/robot_problem.h"
 #include "aimpc/sim/ballbot_state.h"
 #include "aimpc/sim/measurement_model.h"
@@ -81,6 +82,9 @@ class TaskReference {
     return ee0_ + a * s_.reach_offset;
   }
   const Eigen::Vector4d& eeQuaternion() const { return quat0_; }
+  // The grasp-point reference starts from where the measured grasp point is when the task
+  // starts (after the settle phase), not from where it was planned to be at t = 0.
+  void rebaseEndEffector(const Eigen::Vector3d& ee) { ee0_ = ee; }
   bool reaching(double t) const {
     return s_.task == TaskType::kReach && t >= s_.reach_start &&
            t <= s_.reach_start + s_.reach_period;
@@ -148,6 +152,18 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   truth->body_inertia[3 * base_body + 2] *= o.profile.base_mass_scale;
   for (int i = 0; i < 3; ++i)
     truth->body_ipos[3 * base_body + i] += o.profile.base_com_offset[i];
+  if (sc.payload_mass > 0.0) {  // a point mass at the grasp site, rigid on the gripper
+    const int gb = mj_name2id(truth.get(), mjOBJ_BODY, "gripper");
+    const int gs = mj_name2id(truth.get(), mjOBJ_SITE, "grasp");
+    if (gb < 0 || gs < 0) throw MujocoError("truth model: gripper body or grasp site missing");
+    const double m0 = truth->body_mass[gb], m1 = m0 + sc.payload_mass;
+    for (int i = 0; i < 3; ++i)
+      truth->body_ipos[3 * gb + i] =
+          (m0 * truth->body_ipos[3 * gb + i] + sc.payload_mass * truth->site_pos[3 * gs + i]) / m1;
+    truth->body_mass[gb] = m1;  // (inertia about the new COM kept: a compact payload)
+  }
+  if (o.controller && o.realtime)
+    throw std::invalid_argument("an interaction controller runs in the sync mode only (for now)");
   const MjDataPtr d = makeData(truth.get());
   const BallbotTruthState state(truth.get(), robot);
   for (int k = 0; k < nu; ++k)
@@ -191,8 +207,22 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       weights.terminal_weights[i] = 10.0;
     }
   }
-  const ocp::OptimalControlProblem problem = ocp::makeRobotProblem(robot, weights);
+  ocp::OptimalControlProblem problem = ocp::makeRobotProblem(robot, weights);
   auto* robot_dynamics = dynamic_cast<ocp::RobotDynamics*>(problem.dynamics.get());
+  std::shared_ptr<ocp::RobotEnvironmentDynamics> env_dynamics;
+  model::EnvironmentParameters env_params;
+  if (o.controller) {
+    env_dynamics = std::make_shared<ocp::RobotEnvironmentDynamics>(robot, "grasp");
+    problem.dynamics = env_dynamics;
+    env_params = env_dynamics->parameters();
+    o.controller->reset();
+  }
+  const auto setOffset = [&](const Eigen::VectorXd& f) {
+    if (env_dynamics)
+      env_dynamics->setExternalForce(f);
+    else
+      robot_dynamics->setExternalForce(f);
+  };
   std::unique_ptr<interaction::MomentumObserver> observer;
   if (sc.offset_observer_gain > 0.0)
     observer = std::make_unique<interaction::MomentumObserver>(robot, sc.offset_observer_gain);
@@ -214,8 +244,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   std::unique_ptr<mpc::MpcThread> rt_mpc;
   if (o.realtime)
     rt_mpc = std::make_unique<mpc::MpcThread>(
-        problem, o.mpc, ref, sc.mpc_period,
-        [robot_dynamics](const Eigen::VectorXd& f) { robot_dynamics->setExternalForce(f); }, nv);
+        problem, o.mpc, ref, sc.mpc_period, [setOffset](const Eigen::VectorXd& f) { setOffset(f); },
+        nv);
   else
     sync_mpc = std::make_unique<mpc::Mpc>(problem, o.mpc);
   mpc::Policy active, pending;
@@ -251,6 +281,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   long ee_n = 0;
   Eigen::Vector2d start(x0[w.dof_x], x0[w.dof_y]);
   bool task_started = false;
+  double interaction_x0 = 0.0;
+  bool rebase_pending = false;
   const Eigen::Vector2d path = sc.goal - start;
   const auto wall_start = Clock::now();
   for (long step = 0; step <= steps; ++step) {
@@ -262,6 +294,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     if (!task_started && tau >= -1e-12) {
       task_started = true;
       start = ball;
+      rebase_pending = true;
     }
     if (task_started) {
       r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);
@@ -291,6 +324,12 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       break;
     }
     sensors.measureState(x, xm);
+    if (rebase_pending) {  // the grasp-point reference starts at the measured grasp point
+      model::forwardKinematics(robot, kin, xm.head(nv));
+      task.rebaseEndEffector(model::framePose(robot, kin, grasp).translation);
+      interaction_x0 = sc.interaction_direction.dot(task.eePosition(0.0));
+      rebase_pending = false;
+    }
     // End-effector force estimate from the measured torques of the previous tick.
     if (step == 0) {
       force_observer.reset(xm.head(nv), xm.tail(nv));
@@ -306,7 +345,28 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
         ++force_n;
       }
     }
-    if (observer) {
+    if (o.controller && task_started) {
+      const Eigen::Vector3d& v = sc.interaction_direction;
+      const double h = 1e-3;
+      const Eigen::Vector3d pr = task.eePosition(tau), prp = task.eePosition(tau + h),
+                            prm = task.eePosition(tau - h);
+      interaction::InteractionTask it;
+      it.direction = v;
+      it.p_d = pr;
+      it.pdot_d = (prp - prm) / (2 * h);
+      it.x_d = v.dot(pr);
+      it.xdot_d = v.dot(it.pdot_d);
+      it.xddot_d = v.dot(prp - 2 * pr + prm) / (h * h);
+      it.x0 = interaction_x0;
+      interaction::InteractionMeasurement im;
+      model::forwardKinematics(robot, kin, xm.head(nv));
+      model::frameJacobians(robot, kin, grasp, jee, jee_r);
+      im.p = model::framePose(robot, kin, grasp).translation;
+      im.pdot = jee * xm.tail(nv);
+      im.force_applied = -lambda_est;
+      o.controller->update(dt, it, im, env_params);
+    }
+    if (observer && !(o.controller && task_started)) {  // frozen once an interaction starts
       if (step == 0) {
         observer->reset(xm.head(nv), xm.tail(nv));
       } else {
@@ -323,7 +383,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
         rt_mpc->postObservation(t, xm, offset);
         if (step == 0) rt_mpc->waitForUpdates(1);
       } else {
-        robot_dynamics->setExternalForce(offset);
+        setOffset(offset);
+        if (env_dynamics && task_started) env_dynamics->setParameters(env_params, sc.mpc_period);
         const auto s0 = Clock::now();
         const mpc::MpcUpdate up = sync_mpc->update(t, xm, ref);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - s0).count();
@@ -416,6 +477,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   }
   r.ee_rmse = ee_n ? std::sqrt(ee_sq / ee_n) : 0.0;
   if (force_n > 0) r.ee_force_estimate = force_sum / force_n;
+  r.environment = env_params;
   log.flush();
   timing.flush();
   return r;
@@ -439,14 +501,20 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
       "\"overshoot_m\": {:.5f},\n"
       "  \"ee_rmse_m\": {:.5f},\n  \"ee_max_error_m\": {:.5f},\n"
       "  \"ee_force_estimate_n\": [{:.4f}, {:.4f}, {:.4f}],\n"
-      "  \"ee_force_applied_n\": [{:.4f}, {:.4f}, {:.4f}]\n}}\n",
+      "  \"ee_force_applied_n\": [{:.4f}, {:.4f}, {:.4f}],\n"
+      "  \"controller\": \"{}\",\n  \"environment\": {{\"mass\": {:.4f}, \"damping\": {:.4f}, "
+      "\"stiffness\": {:.4f}, \"static_force\": {:.4f}, \"virtual_force\": [{:.4f}, {:.4f}, "
+      "{:.4f}]}}\n}}\n",
       o.scenario.name, toString(o.scenario.task), o.profile.name, o.realtime ? "realtime" : "sync",
       o.seed, r.succeeded(), r.fell, r.fault, r.max_tilt_deg, warnings, r.solve_ms_p50,
       r.solve_ms_p99, r.solve_ms_max, r.mpc_updates, r.mpc_failures, r.overruns, r.sim_time,
       r.wall_time, r.real_time_factor, o.scenario.settle_time, r.settle_max_tilt_deg,
       r.settle_drift, r.drift, r.final_error, r.overshoot, r.ee_rmse, r.ee_max_error,
       r.ee_force_estimate.x(), r.ee_force_estimate.y(), r.ee_force_estimate.z(),
-      r.ee_force_applied.x(), r.ee_force_applied.y(), r.ee_force_applied.z());
+      r.ee_force_applied.x(), r.ee_force_applied.y(), r.ee_force_applied.z(),
+      o.controller ? o.controller->name() : "none", r.environment.mass, r.environment.damping,
+      r.environment.stiffness, r.environment.static_force, r.environment.virtual_force.x(),
+      r.environment.virtual_force.y(), r.environment.virtual_force.z());
 }
 
 }  // namespace aimpc::sim

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "aimpc/interaction/interaction_controller.h"
 #include "aimpc/mpc/mpc.h"
 #include "aimpc/sim/scenario.h"
 #include "aimpc/sim/sim_profile.h"
@@ -30,6 +31,9 @@ struct RunOptions {
   unsigned seed = 1;
   std::string truth_model;     // empty = models/truth/ballbot.xml
   std::string planning_model;  // empty = models/planning/ballbot.xml
+  // Interaction controller (PD, MIAC or MRAC) feeding the MPC's environment model every tick;
+  // null = none (the MPC then plans with the robot alone). Synchronous mode only for now.
+  std::shared_ptr<interaction::InteractionController> controller;
 };
 
 struct RunSummary {
@@ -51,6 +55,8 @@ struct RunSummary {
   // augmented Jacobian, mean over the last second, and the force the truth world applied [N].
   Eigen::Vector3d ee_force_estimate = Eigen::Vector3d::Zero();
   Eigen::Vector3d ee_force_applied = Eigen::Vector3d::Zero();
+  // The environment terms the controller handed to the MPC at the end of the run.
+  model::EnvironmentParameters environment;
   bool succeeded() const { return !fell && fault.empty(); }
 };
 

@@ -42,6 +42,11 @@ struct Scenario {
   // [N]); the controller is not told. Used to check the force estimate (optional in YAML).
   Eigen::Vector3d disturbance_force = Eigen::Vector3d::Zero();
   double disturbance_start = 0.0;  // [s] task time
+  // Interaction (with an interaction controller, `aimpc run --controller`): the manipulation
+  // direction v (world, normalized) along which the 1-D environment is modelled.
+  Eigen::Vector3d interaction_direction = Eigen::Vector3d::UnitZ();
+  // A payload rigidly held at the grasp point in the truth model only [kg] (unknown to the MPC).
+  double payload_mass = 0.0;
   // Momentum observer on the MEASURED torques for the end-effector force estimate [1/s].
   double force_observer_gain = 50.0;
 };

@@ -1,0 +1,13 @@
+# MIAC (paper eqs. 9-11): the impedance PD plus a Kalman filter identifying pi = [m, b, k, f_s]
+# along the manipulation direction from the measured interaction force; the estimates feed the
+# MPC model (eq. 8). The filter's sample time is the control period. Every key is required.
+controller: miac
+pd:
+  stiffness: [150.0, 300.0, 300.0]   # [N/m]
+  damping: [20.0, 40.0, 40.0]        # [N s/m]
+filter:
+  initial_estimate: [0.0, 0.0, 0.0, 0.0]        # [kg, N s/m, N/m, N]
+  initial_covariance: [10.0, 100.0, 1.0e4, 100.0]  # variances, same units squared
+  process_noise: [1.0e-7, 1.0e-5, 1.0e-4, 1.0e-4]  # random walk per sample
+  measurement_noise: 1.0             # [N^2] variance of the force measurement
+  gate_threshold: 10.83              # normalized innovation squared (chi2, 1 dof, 99.9 %)

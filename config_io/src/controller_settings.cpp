@@ -1,0 +1,65 @@
+#include "aimpc/config/controller_settings.h"
+
+#include "aimpc/config/mpc_settings.h"
+
+namespace aimpc::config {
+namespace {
+
+Eigen::Vector3d vec3(const YamlNode& n, const char* key, const Range& r) {
+  const auto v = n.numbers(key, 3, r);
+  return {v[0], v[1], v[2]};
+}
+Eigen::Vector4d vec4(const YamlNode& n, const char* key, const Range& r) {
+  const auto v = n.numbers(key, 4, r);
+  return {v[0], v[1], v[2], v[3]};
+}
+interaction::ImpedancePd readPd(const YamlNode& node) {
+  const YamlNode pd = node.child("pd");
+  return {vec3(pd, "stiffness", nonNegative()), vec3(pd, "damping", nonNegative())};
+}
+
+}  // namespace
+
+std::string controllerPath(const std::string& s) {
+  if (s == "pd" || s == "miac" || s == "mrac")
+    return configDirectory() + "/controllers/" + s + ".yaml";
+  return s;
+}
+
+std::unique_ptr<interaction::InteractionController> readController(const YamlNode& node,
+                                                                   double control_period) {
+  const std::string kind = node.choice("controller", {"pd", "miac", "mrac"});
+  std::unique_ptr<interaction::InteractionController> c;
+  try {
+    if (kind == "pd") {
+      c = std::make_unique<interaction::PdInteraction>(readPd(node));
+    } else if (kind == "miac") {
+      const interaction::ImpedancePd pd = readPd(node);
+      const YamlNode f = node.child("filter");
+      interaction::EnvironmentKalmanFilter::Settings s;
+      s.initial_estimate = vec4(f, "initial_estimate", any());
+      s.initial_covariance = vec4(f, "initial_covariance", greaterThan(0.0));
+      s.process_noise = vec4(f, "process_noise", nonNegative());
+      s.measurement_noise = f.number("measurement_noise", greaterThan(0.0));
+      s.gate_threshold = f.number("gate_threshold", greaterThan(0.0));
+      s.sample_time = control_period;
+      c = std::make_unique<interaction::MiacInteraction>(pd, s);
+    } else {
+      const YamlNode m = node.child("mrac");
+      interaction::MracLaw::Settings s;
+      s.lambda = m.number("lambda", greaterThan(0.0));
+      s.k_s = m.number("k_s", greaterThan(0.0));
+      s.k_pi_inv = vec4(m, "k_pi_inv", greaterThan(0.0));
+      s.initial_estimate = vec4(m, "initial_estimate", any());
+      s.max_impedance = vec3(m, "max_impedance", greaterThan(0.0));
+      s.max_static_force = m.number("max_static_force", greaterThan(0.0));
+      c = std::make_unique<interaction::MracInteraction>(s);
+    }
+  } catch (const std::invalid_argument& e) {  // cross-field checks of the laws themselves
+    node.fail("controller", e.what());
+  }
+  node.finish();
+  return c;
+}
+
+}  // namespace aimpc::config
