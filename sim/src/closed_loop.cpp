@@ -442,6 +442,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
         log << ',' << xr[i];
       for (int k = 0; k < nu; ++k)
         log << ',' << applied[k];
+      for (int k = 0; k < nu; ++k)
+        log << ',' << tau_meas[k];
       log << ',' << ee.x() << ',' << ee.y() << ',' << ee.z() << ',' << ee_ref.x() << ','
           << ee_ref.y() << ',' << ee_ref.z() << ',' << tilt << ','
           << (o.realtime ? "async" : last_status) << '\n';

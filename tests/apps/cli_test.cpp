@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -152,4 +153,19 @@ TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {
   EXPECT_NE(readFile(out / "effective_config.yaml").find("move_time"), std::string::npos);
 }
 
+}  // namespace
+
+namespace {
+TEST(Cli, EveryLogRowHasAsManyFieldsAsTheHeader) {
+  const fs::path out = fs::path(::testing::TempDir()) / "cli_columns";
+  fs::remove_all(out);
+  ASSERT_EQ(aimpc("run --scenario balance --duration 0.2 --out " + out.string()).code, 0);
+  std::istringstream log(readFile(out / "log.csv"));
+  std::string line;
+  std::getline(log, line);
+  const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
+  const long header = fields(line);
+  EXPECT_GT(header, 50);
+  while (std::getline(log, line)) ASSERT_EQ(fields(line), header) << line;
+}
 }  // namespace
