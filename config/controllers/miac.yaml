@@ -11,3 +11,4 @@ filter:
   process_noise: [1.0e-7, 1.0e-5, 1.0e-4, 1.0e-4]  # random walk per sample
   measurement_noise: 1.0             # [N^2] variance of the force measurement
   gate_threshold: 10.83              # normalized innovation squared (chi2, 1 dof, 99.9 %)
+  measurement_bandwidth: 50.0        # [1/s] low-pass on x1, x2 matching the force observer's K_O

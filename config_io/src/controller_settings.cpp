@@ -43,7 +43,8 @@ std::unique_ptr<interaction::InteractionController> readController(const YamlNod
       s.measurement_noise = f.number("measurement_noise", greaterThan(0.0));
       s.gate_threshold = f.number("gate_threshold", greaterThan(0.0));
       s.sample_time = control_period;
-      c = std::make_unique<interaction::MiacInteraction>(pd, s);
+      const double bandwidth = f.number("measurement_bandwidth", nonNegative());
+      c = std::make_unique<interaction::MiacInteraction>(pd, s, bandwidth);
     } else {
       const YamlNode m = node.child("mrac");
       interaction::MracLaw::Settings s;

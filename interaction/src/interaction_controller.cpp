@@ -1,5 +1,6 @@
 #include "aimpc/interaction/interaction_controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aimpc::interaction {
@@ -43,8 +44,17 @@ bool MiacInteraction::update(double dt, const InteractionTask& task,
   if (!(dt > 0.0) || !finite(task, meas) ||
       !pd_.force(task.p_d, task.pdot_d, meas.p, meas.pdot, task.task_frame, f))
     return false;
-  const double x = task.direction.dot(meas.p), xdot = task.direction.dot(meas.pdot);
-  filter_.update(x - task.x0, xdot, task.direction.dot(meas.force_applied));
+  const double x1 = task.direction.dot(meas.p) - task.x0, x2 = task.direction.dot(meas.pdot);
+  if (!started_ || bandwidth_ <= 0.0) {
+    x1f_ = x1;
+    x2f_ = x2;
+    started_ = true;
+  } else {
+    const double a = std::min(1.0, bandwidth_ * dt);
+    x1f_ += a * (x1 - x1f_);
+    x2f_ += a * (x2 - x2f_);
+  }
+  if (meas.force_valid) filter_.update(x1f_, x2f_, task.direction.dot(meas.force_applied));
   const Eigen::Vector4d& pi = filter_.estimate();
   setModel(task, pi[0], pi[1], pi[2], pi[3], f, out);
   return true;

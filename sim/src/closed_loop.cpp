@@ -364,6 +364,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       im.p = model::framePose(robot, kin, grasp).translation;
       im.pdot = jee * xm.tail(nv);
       im.force_applied = -lambda_est;
+      im.force_valid = t >= 5.0 / sc.force_observer_gain;  // the observer has settled
       o.controller->update(dt, it, im, env_params);
     }
     if (observer && !(o.controller && task_started)) {  // frozen once an interaction starts

@@ -166,6 +166,7 @@ TEST(Cli, EveryLogRowHasAsManyFieldsAsTheHeader) {
   const auto fields = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
   const long header = fields(line);
   EXPECT_GT(header, 50);
-  while (std::getline(log, line)) ASSERT_EQ(fields(line), header) << line;
+  while (std::getline(log, line))
+    ASSERT_EQ(fields(line), header) << line;
 }
 }  // namespace

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "aimpc/config/controller_settings.h"
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
 
@@ -109,6 +110,32 @@ TEST(ForceEstimate, RecoversAConstantForceAtTheGripper) {
   const double err = (r.ee_force_estimate - r.ee_force_applied).norm();
   EXPECT_LT(err, 0.02 * r.ee_force_applied.norm())
       << "estimate " << r.ee_force_estimate.transpose();
+}
+
+}  // namespace
+}  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+
+// Sign and value of the MIAC identification: a 2 kg payload held rigidly at the gripper (in the
+// truth model only) is identified as f_s = +19.6 N (the force the robot applies, upwards along
+// v = up), and with the estimate in its model the MPC holds the grasp point up, where the
+// payload-unaware MPC lets it sag.
+TEST(Miac, IdentifiesAHeldPayloadWithTheRightSign) {
+  RunOptions o = options("balance", "sim");
+  o.scenario.initial_arm = Eigen::Vector3d(0.0, 0.3, 0.6);
+  o.scenario.duration = 6.0;
+  o.scenario.settle_time = 0.0;
+  o.scenario.offset_observer_gain = 0.0;  // the payload is the environment, not a model error
+  o.scenario.payload_mass = 2.0;
+  o.scenario.interaction_direction = Eigen::Vector3d::UnitZ();
+  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("miac"));
+  o.controller = config::readController(doc.root(), 0.001);
+  const RunSummary r = run(o);
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_NEAR(r.environment.static_force, 2.0 * 9.81, 0.5);
+  EXPECT_NEAR(r.ee_force_estimate.z(), -2.0 * 9.81, 0.5);  // on the robot: downwards
 }
 
 }  // namespace

@@ -36,6 +36,10 @@ struct InteractionMeasurement {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();              // EE position [m, world]
   Eigen::Vector3d pdot = Eigen::Vector3d::Zero();           // EE velocity [m/s]
   Eigen::Vector3d force_applied = Eigen::Vector3d::Zero();  // [N], see the sign note above
+  // False while the force estimate is not yet usable (e.g. the observer has not settled):
+  // MIAC then does not update its filter (a confident filter fed zeros would gate out the true
+  // force afterwards).
+  bool force_valid = true;
 };
 
 class InteractionController {
@@ -61,12 +65,20 @@ class PdInteraction : public InteractionController {
   ImpedancePd pd_;
 };
 
+// MIAC's force measurement comes from the momentum observer, i.e. the true force through a
+// first-order low-pass of bandwidth K_O. Since the environment is linear in pi, filtering the
+// regressor's signals x1, x2 with the same low-pass keeps eq. 9 exact for the filtered
+// quantities (F(lambda) = F(H) pi); `measurement_bandwidth` [1/s] is that K_O (0 = no filter).
 class MiacInteraction : public InteractionController {
  public:
-  MiacInteraction(const ImpedancePd& pd, const EnvironmentKalmanFilter::Settings& filter)
-      : pd_(pd), filter_(filter) {}
+  MiacInteraction(const ImpedancePd& pd, const EnvironmentKalmanFilter::Settings& filter,
+                  double measurement_bandwidth = 0.0)
+      : pd_(pd), filter_(filter), bandwidth_(measurement_bandwidth) {}
   std::string name() const override { return "miac"; }
-  void reset() override { filter_.reset(); }
+  void reset() override {
+    filter_.reset();
+    started_ = false;
+  }
   bool update(double dt, const InteractionTask& task, const InteractionMeasurement& meas,
               model::EnvironmentParameters& out) override;
   const EnvironmentKalmanFilter& filter() const { return filter_; }
@@ -74,6 +86,9 @@ class MiacInteraction : public InteractionController {
  private:
   ImpedancePd pd_;
   EnvironmentKalmanFilter filter_;
+  double bandwidth_;
+  bool started_ = false;
+  double x1f_ = 0.0, x2f_ = 0.0;
 };
 
 class MracInteraction : public InteractionController {
