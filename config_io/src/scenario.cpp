@@ -21,10 +21,12 @@ std::string scenarioPath(const std::string& s) {
 sim::Scenario readScenario(const YamlNode& node) {
   sim::Scenario s;
   s.name = node.string("name");
-  const std::string task = node.choice("task", {"balance", "drive", "reach"});
+  const std::string task = node.choice("task", {"balance", "drive", "reach", "push"});
   s.task = task == "balance" ? sim::TaskType::kBalance
            : task == "drive" ? sim::TaskType::kDrive
-                             : sim::TaskType::kReach;
+           : task == "reach" ? sim::TaskType::kReach
+                             : sim::TaskType::kPush;
+  s.scene = node.stringOr("scene", "");
   s.duration = node.number("duration", Range{0.0, 3600.0, false, true});
   const YamlNode init = node.child("initial");
   s.initial_arm = vec3(init, "arm", inRange(-3.2, 3.2));
@@ -43,6 +45,14 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.reach_start = reach.number("start", nonNegative());
     s.ee_position_weight = reach.number("position_weight", nonNegative());
     s.ee_orientation_weight = reach.number("orientation_weight", nonNegative());
+  }
+  if (s.task == sim::TaskType::kPush) {
+    const YamlNode push = node.child("push");
+    s.push_distance = push.number("distance", Range{0.0, 5.0, false, true});
+    s.push_max_velocity = push.number("max_velocity", greaterThan(0.0));
+    s.push_max_acceleration = push.number("max_acceleration", greaterThan(0.0));
+    s.ee_position_weight = push.number("position_weight", nonNegative());
+    s.ee_orientation_weight = push.number("orientation_weight", nonNegative());
   }
   const YamlNode loop = node.child("loop");
   s.mpc_period = loop.number("mpc_period", inRange(0.001, 1.0));

@@ -32,6 +32,8 @@ const char* toString(TaskType t) {
       return "drive";
     case TaskType::kReach:
       return "reach";
+    case TaskType::kPush:
+      return "push";
   }
   return "unknown";
 }
@@ -47,6 +49,24 @@ void quintic(double tau, double& s, double& ds) {
   ds = 30 * tau * tau * (1 - 2 * tau + tau * tau);
 }
 
+// Rest-to-rest time-optimal profile over `distance` with |v| <= vmax, |a| <= amax
+// (bang-coast-bang, triangular when the distance is short): s(t) in [0, distance].
+double timeOptimalRestToRest(double t, double distance, double vmax, double amax) {
+  double ta = vmax / amax, tc = (distance - vmax * ta) / vmax;
+  if (tc < 0) {
+    ta = std::sqrt(distance / amax);
+    tc = 0;
+    vmax = amax * ta;
+  }
+  const double total = 2 * ta + tc;
+  if (t <= 0) return 0.0;
+  if (t >= total) return distance;
+  if (t < ta) return 0.5 * amax * t * t;
+  if (t < ta + tc) return 0.5 * amax * ta * ta + vmax * (t - ta);
+  const double td = total - t;
+  return distance - 0.5 * amax * td * td;
+}
+
 // The task's reference at absolute time t: state x_ref (size nx) and grasp-point position.
 class TaskReference {
  public:
@@ -59,6 +79,20 @@ class TaskReference {
     const auto& w = m_.omniwheels();
     x[w.dof_pitch] = 0.0;
     x[w.dof_roll] = 0.0;
+    if (s_.task == TaskType::kPush) {  // the ball follows the grasp point's displacement
+      const double h = 1e-3;
+      const double a = timeOptimalRestToRest(t, s_.push_distance, s_.push_max_velocity,
+                                             s_.push_max_acceleration);
+      const double rate = (timeOptimalRestToRest(t + h, s_.push_distance, s_.push_max_velocity,
+                                                 s_.push_max_acceleration) -
+                           timeOptimalRestToRest(t - h, s_.push_distance, s_.push_max_velocity,
+                                                 s_.push_max_acceleration)) /
+                          (2 * h);
+      x[w.dof_x] += a * s_.interaction_direction.x();
+      x[w.dof_y] += a * s_.interaction_direction.y();
+      x[m_.nv() + w.dof_x] = rate * s_.interaction_direction.x();
+      x[m_.nv() + w.dof_y] = rate * s_.interaction_direction.y();
+    }
     if (s_.task == TaskType::kDrive) {
       double a, da;
       quintic(t / s_.move_time, a, da);
@@ -70,6 +104,10 @@ class TaskReference {
     }
   }
   Eigen::Vector3d eePosition(double t) const {
+    if (s_.task == TaskType::kPush)
+      return ee0_ + timeOptimalRestToRest(t, s_.push_distance, s_.push_max_velocity,
+                                          s_.push_max_acceleration) *
+                        s_.interaction_direction;
     if (s_.task != TaskType::kReach) return ee0_;
     const double half = 0.5 * s_.reach_period, tr = t - s_.reach_start;
     double a = 0.0, da;
@@ -86,6 +124,7 @@ class TaskReference {
   // starts (after the settle phase), not from where it was planned to be at t = 0.
   void rebaseEndEffector(const Eigen::Vector3d& ee) { ee0_ = ee; }
   bool reaching(double t) const {
+    if (s_.task == TaskType::kPush) return t >= 0.0;  // the whole task
     return s_.task == TaskType::kReach && t >= s_.reach_start &&
            t <= s_.reach_start + s_.reach_period;
   }
@@ -138,7 +177,11 @@ double tiltDeg(const model::RobotModel& m, const Eigen::VectorXd& x) {
 
 RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& timing) {
   const Scenario& sc = o.scenario;
-  const MjModelPtr truth = loadModel(o.truth_model.empty() ? truthModelPath() : o.truth_model);
+  const MjModelPtr truth =
+      loadModel(!o.truth_model.empty() ? o.truth_model
+                : sc.scene.empty()     ? truthModelPath()
+                                       : modelsDirectory() + "/truth/" + sc.scene + ".xml");
+  const int grasp_eq = mj_name2id(truth.get(), mjOBJ_EQUALITY, "grasp");
   const MjModelPtr planning_mj =
       loadModel(o.planning_model.empty() ? planningModelPath() : o.planning_model);
   const model::RobotModel robot = buildRobotModel(planning_mj.get());
@@ -196,7 +239,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
                      Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()));
 
   ocp::RobotProblemSettings weights = ocp::defaultRobotProblemSettings(robot);
-  if (sc.task == TaskType::kReach) {
+  if (sc.task == TaskType::kReach || sc.task == TaskType::kPush) {
     weights.end_effector_cost = true;
     weights.end_effector_weights << sc.ee_position_weight, sc.ee_position_weight,
         sc.ee_position_weight, sc.ee_orientation_weight, sc.ee_orientation_weight,
@@ -295,6 +338,15 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       task_started = true;
       start = ball;
       rebase_pending = true;
+      if (grasp_eq >= 0) {  // grasp: connect the grasp point where it is now
+        const int b2 = truth->eq_obj2id[grasp_eq];
+        const int gs = mj_name2id(truth.get(), mjOBJ_SITE, "grasp");
+        const Eigen::Map<const Eigen::Vector3d> pg(d->site_xpos + 3 * gs), pb(d->xpos + 3 * b2);
+        const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat + 9 * b2);
+        Eigen::Map<Eigen::Vector3d>(truth->eq_data + mjNEQDATA * grasp_eq + 3) =
+            rb.transpose() * (pg - pb);
+        truth->eq_active[grasp_eq] = 1;
+      }
     }
     if (task_started) {
       r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);

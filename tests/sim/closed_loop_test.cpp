@@ -140,3 +140,25 @@ TEST(Miac, IdentifiesAHeldPayloadWithTheRightSign) {
 
 }  // namespace
 }  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+
+// MIAC pushes the cart of models/truth/push.xml 0.5 m through the connect grasp: balanced, the
+// grasp point on its time-optimal profile within a few millimetres, the cart's mass identified
+// roughly (the Coulomb friction blends into b and f_s). The PD and MRAC comparison of the
+// issue is not reached yet: both currently fall once the push starts (see the session notes).
+TEST(Push, MiacPushesTheCartAlongItsProfile) {
+  RunOptions o = options("push", "sim");
+  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("miac"));
+  o.controller = config::readController(doc.root(), 0.001);
+  const RunSummary r = run(o);
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_LT(r.ee_rmse, 0.005);
+  EXPECT_GT(r.environment.mass, 1.0);
+  EXPECT_LT(r.environment.mass, 4.0);
+  EXPECT_GT(r.environment.damping, 5.0);
+}
+
+}  // namespace
+}  // namespace aimpc::sim

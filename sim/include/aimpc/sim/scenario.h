@@ -8,7 +8,7 @@
 
 namespace aimpc::sim {
 
-enum class TaskType { kBalance, kDrive, kReach };
+enum class TaskType { kBalance, kDrive, kReach, kPush };
 
 struct Scenario {
   std::string name = "balance";
@@ -25,6 +25,13 @@ struct Scenario {
   double reach_period = 6.0, reach_start = 1.0;  // [s]
   double ee_position_weight = 1.0e5;             // [1/m^2]
   double ee_orientation_weight = 50.0;           // [-]
+  // push: the grasp point moves `push_distance` along interaction_direction on a rest-to-rest
+  // time-optimal (bang-coast-bang) profile with |v| <= push_max_velocity and
+  // |a| <= push_max_acceleration, in the scene `scene` (models/truth/<scene>.xml, which holds
+  // the pushed object and the "grasp" connect equality activated when the task starts)
+  double push_distance = 0.5;                                    // [m]
+  double push_max_velocity = 0.15, push_max_acceleration = 0.3;  // [m/s], [m/s^2]
+  std::string scene;                                             // "" = models/truth/ballbot.xml
   // closed loop
   double mpc_period = 0.005;    // [s] between MPC updates
   double mpc_latency = 0.0;     // [s] solve-to-apply delay (sync)
