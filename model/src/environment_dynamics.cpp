@@ -26,12 +26,7 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
-  detail::kinematicsPass(model, data, q);
-  detail::velocityPass(model, data, v);
-  detail::accelerationPass(model, data, &v, nullptr, true);
-  data.bias = data.tau;
-  detail::compositePass(model, data, with_derivative);
-  detail::massMatrixFromComposite(model, data);
+  detail::biasAndMassMatrix(model, data, q, v, with_derivative);
   frameJacobians(model, data, e.frame, data.env_jacobian, data.env_jacobian_r);
   data.env_j.noalias() = data.env_jacobian.transpose() * e.direction;
   const FramePose pose = framePose(model, data, e.frame);

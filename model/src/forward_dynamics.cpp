@@ -12,12 +12,7 @@ namespace {
 // Kinematics, bias, mass matrix, its Cholesky factor, actuation and qdd.
 bool solveForward(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
                   ConstVectorRef u, bool with_derivative) {
-  detail::kinematicsPass(model, data, q);
-  detail::velocityPass(model, data, v);
-  detail::accelerationPass(model, data, &v, nullptr, true);
-  data.bias = data.tau;
-  detail::compositePass(model, data, with_derivative);
-  detail::massMatrixFromComposite(model, data);
+  detail::biasAndMassMatrix(model, data, q, v, with_derivative);
   if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;

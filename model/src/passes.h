@@ -20,6 +20,10 @@ void accelerationPass(const RobotModel& model, RobotData& data, const ConstVecto
                       const ConstVectorRef* a, bool with_gravity);
 // Subtree inertias (and, when with_rates, subtree momenta and inertia rates).
 void compositePass(const RobotModel& model, RobotData& data, bool with_rates);
+// Kinematics and velocities, n(q, v) into data.bias and M(q) into data.mass_matrix: the common
+// start of every forward-dynamics algorithm (with_rates for their derivatives).
+void biasAndMassMatrix(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
+                       bool with_rates);
 // M(q) from the subtree inertias, armature included.
 void massMatrixFromComposite(const RobotModel& model, RobotData& data);
 
