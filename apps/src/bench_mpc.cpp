@@ -12,18 +12,13 @@
 #include "aimpc/ocp/robot_problem.h"
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/robot_model_builder.h"
+#include "aimpc/sim/statistics.h"
 #include "aimpc/solver/rk4.h"
 
 namespace aimpc::apps {
 namespace {
 
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const size_t i = static_cast<size_t>(idx);
-  const double w = idx - i;
-  return i + 1 < v.size() ? (1 - w) * v[i] + w * v[i + 1] : v[i];
-}
+using sim::percentile;
 
 struct RunStats {
   std::vector<double> total, rollout, linearization, backward, line_search;

@@ -85,24 +85,26 @@ void Reference::setPose(const std::vector<double>& times,
   has_pose_ = true;
 }
 
-void Reference::state(double t, VectorRef out) const {
+namespace {
+// Linear interpolation of vector knots at t (held at the ends).
+void interpolate(const std::vector<double>& times, const std::vector<Vector>& values, double t,
+                 VectorRef out) {
   int i;
   double w;
-  interpolationIndex(times_, t, i, w);
-  if (times_.size() == 1)
-    out = states_[0];
+  interpolationIndex(times, t, i, w);
+  if (times.size() == 1)
+    out = values[0];
   else
-    out = (1.0 - w) * states_[i] + w * states_[i + 1];
+    out = (1.0 - w) * values[i] + w * values[i + 1];
+}
+}  // namespace
+
+void Reference::state(double t, VectorRef out) const {
+  interpolate(times_, states_, t, out);
 }
 
 void Reference::input(double t, VectorRef out) const {
-  int i;
-  double w;
-  interpolationIndex(times_, t, i, w);
-  if (times_.size() == 1)
-    out = inputs_[0];
-  else
-    out = (1.0 - w) * inputs_[i] + w * inputs_[i + 1];
+  interpolate(times_, inputs_, t, out);
 }
 
 Eigen::Vector3d Reference::position(double t) const {

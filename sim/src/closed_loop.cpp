@@ -21,6 +21,7 @@
 #include "aimpc/sim/measurement_model.h"
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/robot_model_builder.h"
+#include "aimpc/sim/statistics.h"
 
 namespace aimpc::sim {
 
@@ -158,14 +159,6 @@ class TaskReference {
   std::vector<Eigen::Vector3d> positions_;
   std::vector<Eigen::Vector4d> quats_;
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double idx = p * (v.size() - 1);
-  const size_t i = static_cast<size_t>(idx);
-  return i + 1 < v.size() ? v[i] + (idx - i) * (v[i + 1] - v[i]) : v[i];
-}
 
 double tiltDeg(const model::RobotModel& m, const Eigen::VectorXd& x) {
   const auto& w = m.omniwheels();
