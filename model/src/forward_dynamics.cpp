@@ -44,17 +44,23 @@ bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstV
   return true;
 }
 
+void assembleStateSpaceJacobians(const RobotData& data, Eigen::Ref<Eigen::MatrixXd> a,
+                                 Eigen::Ref<Eigen::MatrixXd> b) {
+  const int nv = static_cast<int>(data.qdd.size());
+  a.topLeftCorner(nv, nv).setZero();
+  a.topRightCorner(nv, nv).setIdentity();
+  a.bottomLeftCorner(nv, nv) = data.dqdd_dq();
+  a.bottomRightCorner(nv, nv) = data.dqdd_dv();
+  b.topRows(nv).setZero();
+  b.bottomRows(nv) = data.dqdd_du();
+}
+
 bool stateSpaceJacobians(const RobotModel& model, RobotData& data, ConstVectorRef x,
                          ConstVectorRef u, Eigen::Ref<Eigen::MatrixXd> a,
                          Eigen::Ref<Eigen::MatrixXd> b) {
   const int nv = model.nv();
   const bool ok = forwardDynamicsDerivatives(model, data, x.head(nv), x.tail(nv), u);
-  a.topLeftCorner(nv, nv).setZero();
-  a.topRightCorner(nv, nv).setIdentity();
-  b.topRows(nv).setZero();
-  a.bottomLeftCorner(nv, nv) = data.dqdd_dq();
-  a.bottomRightCorner(nv, nv) = data.dqdd_dv();
-  b.bottomRows(nv) = data.dqdd_du();
+  assembleStateSpaceJacobians(data, a, b);
   return ok;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aimpc/model/forward_dynamics.h"
+
 namespace aimpc::ocp {
 namespace {
 
@@ -57,12 +59,7 @@ bool RobotEnvironmentDynamics::linearize(DynamicsData& data, double, ConstVector
     return false;
   xdot.head(nv) = x.tail(nv);
   xdot.tail(nv) = d.qdd;
-  a.topLeftCorner(nv, nv).setZero();
-  a.topRightCorner(nv, nv).setIdentity();
-  a.bottomLeftCorner(nv, nv) = d.dqdd_dq();
-  a.bottomRightCorner(nv, nv) = d.dqdd_dv();
-  b.topRows(nv).setZero();
-  b.bottomRows(nv) = d.dqdd_du();
+  model::assembleStateSpaceJacobians(d, a, b);
   return true;
 }
 

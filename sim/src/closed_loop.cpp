@@ -333,8 +333,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       rebase_pending = true;
       if (grasp_eq >= 0) {  // grasp: connect the grasp point where it is now
         const int b2 = truth->eq_obj2id[grasp_eq];
-        const int gs = mj_name2id(truth.get(), mjOBJ_SITE, "grasp");
-        const Eigen::Map<const Eigen::Vector3d> pg(d->site_xpos + 3 * gs), pb(d->xpos + 3 * b2);
+        const Eigen::Map<const Eigen::Vector3d> pg(d->site_xpos + 3 * grasp_site),
+            pb(d->xpos + 3 * b2);
         const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat + 9 * b2);
         Eigen::Map<Eigen::Vector3d>(truth->eq_data + mjNEQDATA * grasp_eq + 3) =
             rb.transpose() * (pg - pb);
@@ -369,9 +369,12 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       break;
     }
     sensors.measureState(x, xm);
+    // Grasp point seen through the measurements, once per tick for everything below.
+    model::forwardKinematics(robot, kin, xm.head(nv));
+    model::frameJacobians(robot, kin, grasp, jee, jee_r);
+    const Eigen::Vector3d ee_measured = model::framePose(robot, kin, grasp).translation;
     if (rebase_pending) {  // the grasp-point reference starts at the measured grasp point
-      model::forwardKinematics(robot, kin, xm.head(nv));
-      task.rebaseEndEffector(model::framePose(robot, kin, grasp).translation);
+      task.rebaseEndEffector(ee_measured);
       interaction_x0 = sc.interaction_direction.dot(task.eePosition(0.0));
       rebase_pending = false;
     }
@@ -381,8 +384,6 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     } else {
       model::actuationForce(robot, kin, xm.head(nv), tau_meas, false);
       force_observer.update(dt, xm.head(nv), xm.tail(nv), kin.actuation_force);
-      model::forwardKinematics(robot, kin, xm.head(nv));
-      model::frameJacobians(robot, kin, grasp, jee, jee_r);
       if (interaction::augmentedJacobianForce(jee, force_observer.externalForce(), n_base,
                                               lambda_est) &&
           tau > sc.duration - 1.0) {
@@ -404,10 +405,8 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       it.xddot_d = v.dot(prp - 2 * pr + prm) / (h * h);
       it.x0 = interaction_x0;
       interaction::InteractionMeasurement im;
-      model::forwardKinematics(robot, kin, xm.head(nv));
-      model::frameJacobians(robot, kin, grasp, jee, jee_r);
-      im.p = model::framePose(robot, kin, grasp).translation;
-      im.pdot = jee * xm.tail(nv);
+      im.p = ee_measured;
+      im.pdot.noalias() = jee * xm.tail(nv);
       im.force_applied = -lambda_est;
       im.force_valid = t >= 5.0 / sc.force_observer_gain;  // the observer has settled
       o.controller->update(dt, it, im, env_params);

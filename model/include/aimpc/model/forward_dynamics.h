@@ -23,4 +23,9 @@ bool stateSpaceJacobians(const RobotModel& model, RobotData& data, ConstVectorRe
                          ConstVectorRef u, Eigen::Ref<Eigen::MatrixXd> a,
                          Eigen::Ref<Eigen::MatrixXd> b);
 
+// A = [[0, I], [dqdd/dq, dqdd/dv]], B = [[0], [dqdd/du]] from the derivatives already in data
+// (after forwardDynamicsDerivatives or environmentForwardDynamicsDerivatives).
+void assembleStateSpaceJacobians(const RobotData& data, Eigen::Ref<Eigen::MatrixXd> a,
+                                 Eigen::Ref<Eigen::MatrixXd> b);
+
 }  // namespace aimpc::model
