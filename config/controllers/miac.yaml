@@ -9,6 +9,6 @@ filter:
   initial_estimate: [0.0, 0.0, 0.0, 0.0]        # [kg, N s/m, N/m, N]
   initial_covariance: [10.0, 100.0, 1.0e4, 100.0]  # variances, same units squared
   process_noise: [1.0e-7, 1.0e-5, 1.0e-4, 1.0e-4]  # random walk per sample
-  measurement_noise: 1.0             # [N^2] variance of the force measurement
+  measurement_noise: 10.0            # [N^2] variance of the force measurement (hardware-like torques)
   gate_threshold: 10.83              # normalized innovation squared (chi2, 1 dof, 99.9 %)
   measurement_bandwidth: 50.0        # [1/s] low-pass on x1, x2 matching the force observer's K_O

@@ -2,7 +2,7 @@
 # sigma; the MPC tracks f_ee = lambda v. One set of gains for every task. Every key is required.
 controller: mrac
 mrac:
-  lambda: 3.0                        # [1/s]
+  lambda: 4.0                        # [1/s]
   k_s: 100.0                         # [N s/m]
   k_pi_inv: [30.0, 1000.0, 300.0, 300.0]  # adaptation rates for [m, b, k, f_s]
   initial_estimate: [0.0, 0.0, 0.0, 0.0]  # [kg, N s/m, N/m, N]

@@ -10,6 +10,12 @@ initial:
   base_roll: 0.0             # [rad]
 interaction:
   direction: [1.0, 0.0, 0.0] # manipulation direction v (world): along the rail
+  # The rail holds the handle across v. The MPC model knows this structure (not the cart's
+  # values) as a heavy, stiff, damped point across v; without it the MPC leans on the handle
+  # and falls (issue 5 notes). Slow mode sqrt(k/m) = 6.3 rad/s, fine for the 139 ms intervals.
+  guide_mass: 50.0           # [kg]
+  guide_stiffness: 2000.0    # [N/m]
+  guide_damping: 400.0       # [N s/m]
 push:
   distance: 0.5              # [m]
   max_velocity: 0.15         # [m/s]

@@ -68,6 +68,9 @@ sim::Scenario readScenario(const YamlNode& node) {
     if (!(s.interaction_direction.norm() > 1e-6)) in.fail("direction", "must not be zero");
     s.interaction_direction.normalize();
     s.payload_mass = in.numberOr("payload_mass", 0.0, inRange(0.0, 20.0));
+    s.guide_mass = in.numberOr("guide_mass", 0.0, inRange(0.0, 1000.0));
+    s.guide_stiffness = in.numberOr("guide_stiffness", 0.0, inRange(0.0, 1e5));
+    s.guide_damping = in.numberOr("guide_damping", 0.0, inRange(0.0, 1e4));
   }
   if (node.has("disturbance")) {
     const YamlNode dist = node.child("disturbance");

@@ -10,8 +10,10 @@ bool finite(const InteractionTask& t, const InteractionMeasurement& m) {
   return std::isfinite(t.x_d) && std::isfinite(t.xdot_d) && std::isfinite(t.xddot_d) &&
          std::isfinite(t.x0) && t.direction.allFinite() &&
          std::abs(t.direction.norm() - 1.0) < 1e-6 && t.p_d.allFinite() && t.pdot_d.allFinite() &&
-         t.task_frame.allFinite() && m.p.allFinite() && m.pdot.allFinite() &&
-         m.force_applied.allFinite();
+         t.task_frame.allFinite() && std::isfinite(t.guide_mass) && t.guide_mass >= 0 &&
+         std::isfinite(t.guide_stiffness) && t.guide_stiffness >= 0 &&
+         std::isfinite(t.guide_damping) && t.guide_damping >= 0 && m.p.allFinite() &&
+         m.pdot.allFinite() && m.force_applied.allFinite();
 }
 
 void setModel(const InteractionTask& task, double mass, double damping, double stiffness,
@@ -23,6 +25,10 @@ void setModel(const InteractionTask& task, double mass, double damping, double s
   out.equilibrium = task.x0;
   out.direction = task.direction;
   out.virtual_force = f_ee;
+  out.guide_mass = task.guide_mass;
+  out.guide_stiffness = task.guide_stiffness;
+  out.guide_damping = task.guide_damping;
+  out.guide_anchor = task.p_d;
 }
 
 }  // namespace
@@ -34,6 +40,7 @@ bool PdInteraction::update(double dt, const InteractionTask& task,
       !pd_.force(task.p_d, task.pdot_d, meas.p, meas.pdot, task.task_frame, f))
     return false;
   setModel(task, 0.0, 0.0, 0.0, 0.0, f, out);
+  terms_ = {task.direction.dot(f), 0.0};
   return true;
 }
 
@@ -57,6 +64,7 @@ bool MiacInteraction::update(double dt, const InteractionTask& task,
   if (meas.force_valid) filter_.update(x1f_, x2f_, task.direction.dot(meas.force_applied));
   const Eigen::Vector4d& pi = filter_.estimate();
   setModel(task, pi[0], pi[1], pi[2], pi[3], f, out);
+  terms_ = {task.direction.dot(f), 0.0};
   return true;
 }
 
@@ -70,6 +78,7 @@ bool MracInteraction::update(double dt, const InteractionTask& task,
       !law_.forceVector(task.direction, f))
     return false;
   setModel(task, 0.0, 0.0, 0.0, 0.0, f, out);
+  terms_ = {law_.feedbackTerm(), law_.adaptiveTerm()};
   return true;
 }
 

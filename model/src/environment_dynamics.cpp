@@ -16,7 +16,14 @@ bool valid(const RobotModel& model, const EnvironmentParameters& e) {
          std::isfinite(e.damping) && e.damping >= 0 && std::isfinite(e.stiffness) &&
          e.stiffness >= 0 && std::isfinite(e.static_force) && std::isfinite(e.equilibrium) &&
          e.direction.allFinite() && std::abs(e.direction.norm() - 1.0) < 1e-9 &&
-         e.virtual_force.allFinite();
+         e.virtual_force.allFinite() && std::isfinite(e.guide_mass) && e.guide_mass >= 0 &&
+         std::isfinite(e.guide_stiffness) && e.guide_stiffness >= 0 &&
+         std::isfinite(e.guide_damping) && e.guide_damping >= 0 && e.guide_anchor.allFinite();
+}
+
+// P f with P = I - v v^T.
+Eigen::Vector3d across(const EnvironmentParameters& e, const Eigen::Vector3d& f) {
+  return f - e.direction * e.direction.dot(f);
 }
 
 // Kinematics, bias, M, the frame terms, Mt = M + m j j^T, its factor and qdd.
@@ -30,22 +37,34 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
   frameJacobians(model, data, e.frame, data.env_jacobian, data.env_jacobian_r);
   data.env_j.noalias() = data.env_jacobian.transpose() * e.direction;
   const FramePose pose = framePose(model, data, e.frame);
-  const double c = e.direction.dot(frameBiasAcceleration(model, data, e.frame).linear);
+  const Eigen::Vector3d bias_acceleration = frameBiasAcceleration(model, data, e.frame).linear;
+  const double c = e.direction.dot(bias_acceleration);
   const double x = e.direction.dot(pose.translation), xdot = data.env_j.dot(v);
   const double lambda0 =
       e.mass * c + e.damping * xdot + e.stiffness * (x - e.equilibrium) + e.static_force;
   // Mt into mass_matrix (dID/da of the augmented system).
   data.mass_matrix.noalias() += e.mass * data.env_j * data.env_j.transpose();
+  const Eigen::Vector3d pdot = data.env_jacobian * v;
+  data.env_guide_force = across(e, e.guide_mass * bias_acceleration + e.guide_damping * pdot +
+                                       e.guide_stiffness * (pose.translation - e.guide_anchor));
+  if (e.guide_mass > 0.0) {  // env_guide_dv holds P J here
+    data.env_guide_dv = data.env_jacobian;
+    for (int i = 0; i < model.nv(); ++i)
+      data.env_guide_dv.col(i) = across(e, data.env_guide_dv.col(i));
+    data.mass_matrix.noalias() += e.guide_mass * data.env_guide_dv.transpose() * data.env_guide_dv;
+  }
   if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
   actuationForce(model, data, q, u, with_derivative);
   data.qdd = data.actuation_force + data.external_force - data.bias;
-  data.qdd.noalias() -= data.env_jacobian.transpose() * e.virtual_force;
+  data.qdd.noalias() -= data.env_jacobian.transpose() * (e.virtual_force + data.env_guide_force);
   data.qdd -= lambda0 * data.env_j;
   detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
   data.env_lambda = lambda0 + e.mass * data.env_j.dot(data.qdd);
+  if (e.guide_mass > 0.0)
+    data.env_guide_force.noalias() += e.guide_mass * data.env_guide_dv * data.qdd;
   return data.qdd.allFinite();
 }
 
@@ -77,7 +96,13 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
   const Eigen::Vector3d alpha = ak.head<3>();
   const Eigen::Vector3d pdot = vo + w.cross(p);
   const Eigen::Vector3d& dir = e.direction;
-  const Eigen::Vector3d force = e.virtual_force + data.env_lambda * dir;  // w of N_w
+  const Eigen::Vector3d force =
+      e.virtual_force + data.env_guide_force + data.env_lambda * dir;  // w of N_w
+  const bool guided = e.guide_mass > 0.0 || e.guide_stiffness > 0.0 || e.guide_damping > 0.0;
+  if (guided) {
+    data.env_guide_dq.setZero();
+    data.env_guide_dv.setZero();
+  }
   Vector6d fw;
   fw.head<3>() = p.cross(force);
   fw.tail<3>() = force;
@@ -105,6 +130,11 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
     const Eigen::Vector3d dapv =
         dav.tail<3>() + dav.head<3>().cross(p) + s.head<3>().cross(pdot) + w.cross(jj);
     data.env_dlambda_dv[j] = e.mass * dir.dot(dapv) + e.damping * dir.dot(jj);
+    if (guided) {
+      data.env_guide_dq.col(j) =
+          e.guide_mass * dap + e.guide_damping * dpdot + e.guide_stiffness * jj;
+      data.env_guide_dv.col(j) = e.guide_mass * dapv + e.guide_damping * jj;
+    }
     // N_w(l, j) = s_l . (J_j x w, 0) + [j <= l] s_l . (-(s_j x* F_w))
     const Eigen::Vector3d h = jj.cross(force);
     const Vector6d g = -crossForce(s, fw);
@@ -119,6 +149,14 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
   data.rhs.leftCols(nv).noalias() -= data.env_j * data.env_dlambda_dq.transpose();
   data.rhs.middleCols(nv, nv) = -data.dtau_dv;
   data.rhs.middleCols(nv, nv).noalias() -= data.env_j * data.env_dlambda_dv.transpose();
+  if (guided) {  // P applied to the 3-row blocks, then -J^T
+    for (int c = 0; c < nv; ++c) {
+      data.env_guide_dq.col(c) -= dir * dir.dot(data.env_guide_dq.col(c));
+      data.env_guide_dv.col(c) -= dir * dir.dot(data.env_guide_dv.col(c));
+    }
+    data.rhs.leftCols(nv).noalias() -= data.env_jacobian.transpose() * data.env_guide_dq;
+    data.rhs.middleCols(nv, nv).noalias() -= data.env_jacobian.transpose() * data.env_guide_dv;
+  }
   data.rhs.rightCols(nu) = data.actuation;
   detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
   return data.rhs.allFinite();

@@ -40,6 +40,8 @@ RobotData::RobotData(const RobotModel& model)
       env_j(Eigen::VectorXd::Zero(model.nv())),
       env_dlambda_dq(Eigen::VectorXd::Zero(model.nv())),
       env_dlambda_dv(Eigen::VectorXd::Zero(model.nv())),
+      env_guide_dq(Eigen::MatrixXd::Zero(3, model.nv())),
+      env_guide_dv(Eigen::MatrixXd::Zero(3, model.nv())),
       rhs(model.nv(), 2 * model.nv() + model.nu()) {}
 
 }  // namespace aimpc::model

@@ -68,7 +68,10 @@ ParameterUpdate RobotEnvironmentDynamics::setParameters(const model::Environment
   ParameterUpdate up;
   if (!std::isfinite(r.mass) || !std::isfinite(r.damping) || !std::isfinite(r.stiffness) ||
       !std::isfinite(r.static_force) || !std::isfinite(r.equilibrium) || !r.direction.allFinite() ||
-      !(r.direction.norm() > 1e-9) || !r.virtual_force.allFinite() || !std::isfinite(dt)) {
+      !(r.direction.norm() > 1e-9) || !r.virtual_force.allFinite() || !std::isfinite(dt) ||
+      !std::isfinite(r.guide_mass) || !(r.guide_mass >= 0) || !std::isfinite(r.guide_stiffness) ||
+      !(r.guide_stiffness >= 0) || !std::isfinite(r.guide_damping) || !(r.guide_damping >= 0) ||
+      !r.guide_anchor.allFinite()) {
     up.rejected = true;
     return up;
   }
@@ -87,6 +90,10 @@ ParameterUpdate RobotEnvironmentDynamics::setParameters(const model::Environment
                                     limits_.virtual_force, dt, up.rate_limited);
   env_.equilibrium = r.equilibrium;
   env_.direction = r.direction.normalized();
+  env_.guide_mass = r.guide_mass;  // task structure, not estimated: not rate-limited
+  env_.guide_stiffness = r.guide_stiffness;
+  env_.guide_damping = r.guide_damping;
+  env_.guide_anchor = r.guide_anchor;
   return up;
 }
 

@@ -124,6 +124,12 @@ class TaskReference {
   // The grasp-point reference starts from where the measured grasp point is when the task
   // starts (after the settle phase), not from where it was planned to be at t = 0.
   void rebaseEndEffector(const Eigen::Vector3d& ee) { ee0_ = ee; }
+  // The push moves the ball from where it is when the task starts.
+  void rebaseBall(const Eigen::Vector2d& ball) {
+    const auto& w = m_.omniwheels();
+    x0_[w.dof_x] = ball.x();
+    x0_[w.dof_y] = ball.y();
+  }
   bool reaching(double t) const {
     if (s_.task == TaskType::kPush) return t >= 0.0;  // the whole task
     return s_.task == TaskType::kReach && t >= s_.reach_start &&
@@ -159,6 +165,16 @@ class TaskReference {
   std::vector<Eigen::Vector3d> positions_;
   std::vector<Eigen::Vector4d> quats_;
 };
+
+// Force the robot applies through the active equality `eq` (a connect: its three constraint
+// rows are world x, y, z on body1, the gripper) [N, world]; zero when inactive or absent.
+Eigen::Vector3d graspForce(const mjModel* m, const mjData* d, int eq) {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  if (eq < 0 || !m->eq_active[eq]) return f;
+  for (int i = 0, row = 0; i < d->nefc && row < 3; ++i)
+    if (d->efc_type[i] == mjCNSTR_EQUALITY && d->efc_id[i] == eq) f[row++] = -d->efc_force[i];
+  return f;
+}
 
 double tiltDeg(const model::RobotModel& m, const Eigen::VectorXd& x) {
   const auto& w = m.omniwheels();
@@ -301,7 +317,10 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     log << ",u_" << robot.input(k).name;
   for (int k = 0; k < nu; ++k)
     log << ",tau_meas_" << robot.input(k).name;
-  log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status\n";
+  log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status"
+      << ",f_ee_x,f_ee_y,f_ee_z,env_mass,env_damping,env_stiffness,env_static_force"
+      << ",term_feedback,term_adaptive,force_est_x,force_est_y,force_est_z"
+      << ",grasp_force_x,grasp_force_y,grasp_force_z\n";
   timing << "time,solve_ms,status,iterations,cost\n";
   log.precision(9);
   timing.precision(9);
@@ -375,6 +394,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     const Eigen::Vector3d ee_measured = model::framePose(robot, kin, grasp).translation;
     if (rebase_pending) {  // the grasp-point reference starts at the measured grasp point
       task.rebaseEndEffector(ee_measured);
+      if (sc.task == TaskType::kPush) task.rebaseBall(Eigen::Vector2d(xm[w.dof_x], xm[w.dof_y]));
       interaction_x0 = sc.interaction_direction.dot(task.eePosition(0.0));
       rebase_pending = false;
     }
@@ -404,6 +424,9 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       it.xdot_d = v.dot(it.pdot_d);
       it.xddot_d = v.dot(prp - 2 * pr + prm) / (h * h);
       it.x0 = interaction_x0;
+      it.guide_mass = sc.guide_mass;
+      it.guide_stiffness = sc.guide_stiffness;
+      it.guide_damping = sc.guide_damping;
       interaction::InteractionMeasurement im;
       im.p = ee_measured;
       im.pdot.noalias() = jee * xm.tail(nv);
@@ -491,7 +514,16 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
         log << ',' << tau_meas[k];
       log << ',' << ee.x() << ',' << ee.y() << ',' << ee.z() << ',' << ee_ref.x() << ','
           << ee_ref.y() << ',' << ee_ref.z() << ',' << tilt << ','
-          << (o.realtime ? "async" : last_status) << '\n';
+          << (o.realtime ? "async" : last_status);
+      const interaction::InteractionTerms terms =
+          o.controller ? o.controller->terms() : interaction::InteractionTerms{};
+      const Eigen::Vector3d grasp_force = graspForce(truth.get(), d.get(), grasp_eq);
+      log << ',' << env_params.virtual_force.x() << ',' << env_params.virtual_force.y() << ','
+          << env_params.virtual_force.z() << ',' << env_params.mass << ',' << env_params.damping
+          << ',' << env_params.stiffness << ',' << env_params.static_force << ',' << terms.feedback
+          << ',' << terms.adaptive << ',' << -lambda_est.x() << ',' << -lambda_est.y() << ','
+          << -lambda_est.z() << ',' << grasp_force.x() << ',' << grasp_force.y() << ','
+          << grasp_force.z() << '\n';
     }
     mj_step(truth.get(), d.get());
     if (const std::string warn = activeWarning(d.get()); !warn.empty()) {

@@ -38,6 +38,10 @@ Case makeCase(unsigned seed) {
   c.env.equilibrium = 0.3 * uni(rng);
   c.env.direction = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)).normalized();
   c.env.virtual_force = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)) * 5;
+  c.env.guide_mass = seed % 2 ? 0.0 : 20.0 + 10 * uni(rng);  // with and without inertia
+  c.env.guide_stiffness = 200.0 + 100 * uni(rng);
+  c.env.guide_damping = 20.0 + 10 * uni(rng);
+  c.env.guide_anchor = Eigen::Vector3d(uni(rng), uni(rng), uni(rng)) * 0.5;
   const int nv = c.model.nv(), nu = c.model.nu();
   c.q.resize(nv);
   c.v.resize(nv);
@@ -64,8 +68,14 @@ TEST(EnvironmentDynamics, SatisfiesAugmentedInverseDynamicsIdentity) {
     const double lambda = c.env.mass * dir.dot(a_p) + c.env.damping * dir.dot(jp * c.v) +
                           c.env.stiffness * (dir.dot(p) - c.env.equilibrium) + c.env.static_force;
     EXPECT_NEAR(d.env_lambda, lambda, 1e-9);
+    const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - dir * dir.transpose();
+    const Eigen::Vector3d guide =
+        across * (c.env.guide_mass * a_p + c.env.guide_stiffness * (p - c.env.guide_anchor) +
+                  c.env.guide_damping * jp * c.v);
+    EXPECT_LT((d.env_guide_force - guide).norm(), 1e-9);
+    EXPECT_GT(guide.norm(), 1.0);  // the case exercises the guide
     Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
-    lhs += jp.transpose() * (c.env.virtual_force + lambda * dir);
+    lhs += jp.transpose() * (c.env.virtual_force + lambda * dir + guide);
     actuationForce(c.model, s, c.q, c.u, false);
     EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9) << "seed " << seed;
   }
@@ -74,6 +84,7 @@ TEST(EnvironmentDynamics, SatisfiesAugmentedInverseDynamicsIdentity) {
 TEST(EnvironmentDynamics, ZeroEnvironmentIsTheRobotAlone) {
   Case c = makeCase(3);
   c.env.mass = c.env.damping = c.env.stiffness = c.env.static_force = 0.0;
+  c.env.guide_mass = c.env.guide_stiffness = c.env.guide_damping = 0.0;
   c.env.virtual_force.setZero();
   RobotData a(c.model), b(c.model);
   ASSERT_TRUE(environmentForwardDynamics(c.model, a, c.env, c.q, c.v, c.u));
@@ -111,6 +122,9 @@ TEST(EnvironmentDynamics, RejectsNegativeMassAndNonUnitDirection) {
   EXPECT_FALSE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
   c.env.mass = 1.0;
   c.env.direction *= 2.0;
+  EXPECT_FALSE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+  c.env.direction.normalize();
+  c.env.guide_damping = -1.0;
   EXPECT_FALSE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
 }
 

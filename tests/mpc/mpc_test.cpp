@@ -9,6 +9,7 @@
 #include "aimpc/mpc/mpc_thread.h"
 #include "aimpc/mpc/policy_exchange.h"
 #include "aimpc/ocp/quadratic_cost.h"
+#include "aimpc/ocp/robot_environment_dynamics.h"
 #include "aimpc/ocp/robot_problem.h"
 #include "allocation_counter.h"
 #include "ballbot_fixture.h"
@@ -175,6 +176,39 @@ TEST(Mpc, BallbotUpdateAllocatesNothingAfterWarmUp) {
     }
     EXPECT_EQ(scope.count(), 0u) << threads << " thread(s)";
   }
+}
+
+// The same with the robot-environment model (eq. 8 plus the guide) whose parameters change
+// before every update, as an interaction controller does.
+TEST(Mpc, BallbotEnvironmentUpdateAllocatesNothingAfterWarmUp) {
+  testing::PlanningModel pm;
+  auto problem = ocp::makeRobotProblem(pm.robot, ocp::defaultRobotProblemSettings(pm.robot));
+  auto env = std::make_shared<ocp::RobotEnvironmentDynamics>(pm.robot, "grasp");
+  problem.dynamics = env;
+  ocp::Reference ref(pm.robot.nx(), pm.robot.nu());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(pm.robot.nx());
+  x[pm.robot.dofIndex("shoulder_pitch")] = 0.3;
+  ref.setConstant(x, Eigen::VectorXd::Zero(pm.robot.nu()));
+  model::EnvironmentParameters e;
+  e.mass = 2.0;
+  e.damping = 10.0;
+  e.static_force = 3.0;
+  e.guide_mass = 50.0;
+  e.guide_stiffness = 2000.0;
+  e.guide_damping = 400.0;
+  e.guide_anchor = Eigen::Vector3d(0.4, 0.0, 1.16);
+  Mpc mpc(problem, MpcSettings{});
+  for (int i = 0; i < 3; ++i) {
+    env->setParameters(e, 0.005);
+    mpc.update(0.005 * i, x, ref);
+  }
+  testing::AllocationScope scope;
+  for (int i = 3; i < 13; ++i) {
+    e.virtual_force.x() = 0.1 * i;
+    env->setParameters(e, 0.005);
+    ASSERT_TRUE(mpc.update(0.005 * i, x, ref).published);
+  }
+  EXPECT_EQ(scope.count(), 0u);
 }
 
 }  // namespace

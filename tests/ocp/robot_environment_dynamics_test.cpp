@@ -19,6 +19,10 @@ model::EnvironmentParameters door() {
   e.equilibrium = 0.4;
   e.direction = Eigen::Vector3d(0.8, 0.6, 0.0);
   e.virtual_force = Eigen::Vector3d(4.0, -2.0, 1.0);
+  e.guide_mass = 50.0;  // the hinge holds the handle across v
+  e.guide_stiffness = 2000.0;
+  e.guide_damping = 400.0;
+  e.guide_anchor = Eigen::Vector3d(0.4, 0.0, 1.1);
   return e;
 }
 

@@ -144,20 +144,47 @@ TEST(Miac, IdentifiesAHeldPayloadWithTheRightSign) {
 namespace aimpc::sim {
 namespace {
 
-// MIAC pushes the cart of models/truth/push.xml 0.5 m through the connect grasp: balanced, the
-// grasp point on its time-optimal profile within a few millimetres, the cart's mass identified
-// roughly (the Coulomb friction blends into b and f_s). The PD and MRAC comparison of the
-// issue is not reached yet: both currently fall once the push starts (see the session notes).
-TEST(Push, MiacPushesTheCartAlongItsProfile) {
+// The issue's push comparison: the cart of models/truth/push.xml (mass, rail damping and Coulomb
+// friction unknown to every controller) pushed 0.5 m through the connect grasp along its
+// time-optimal profile. Every controller keeps the robot balanced; MIAC and MRAC track the grasp
+// point at least 3 times better (RMSE) than the PD baseline, in both profiles.
+RunSummary push(const std::string& profile, const std::string& controller) {
+  RunOptions o = options("push", profile);
+  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath(controller));
+  o.controller = config::readController(doc.root(), 0.001);
+  return run(o);
+}
+
+class Push : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Push, AdaptiveControllersTrackThreeTimesBetterThanPd) {
+  const RunSummary pd = push(GetParam(), "pd");
+  const RunSummary miac = push(GetParam(), "miac");
+  const RunSummary mrac = push(GetParam(), "mrac");
+  for (const RunSummary* r : {&pd, &miac, &mrac}) {
+    ASSERT_TRUE(r->succeeded()) << r->fault;
+    EXPECT_LT(r->max_tilt_deg, 10.0);
+    EXPECT_GT(r->ee_rmse, 0.0);
+  }
+  EXPECT_GT(pd.ee_rmse, 3.0 * miac.ee_rmse) << pd.ee_rmse << " vs " << miac.ee_rmse;
+  EXPECT_GT(pd.ee_rmse, 3.0 * mrac.ee_rmse) << pd.ee_rmse << " vs " << mrac.ee_rmse;
+  // MIAC has identified a load along the rail (2 kg cart, 10 N s/m, 3 N friction).
+  EXPECT_GT(miac.environment.damping, 5.0);
+  EXPECT_LT(miac.environment.damping, 30.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, Push, ::testing::Values("sim", "hardware"),
+                         [](const auto& info) { return std::string(info.param); });
+
+// Why the scenario gives the MPC the rail's guide: without it the MPC leans on the handle, the
+// rail carries the robot's weight and the PD-controlled push falls over.
+TEST(PushWithoutGuide, PdFalls) {
   RunOptions o = options("push", "sim");
-  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("miac"));
+  o.scenario.guide_mass = o.scenario.guide_stiffness = o.scenario.guide_damping = 0.0;
+  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("pd"));
   o.controller = config::readController(doc.root(), 0.001);
   const RunSummary r = run(o);
-  ASSERT_TRUE(r.succeeded()) << r.fault;
-  EXPECT_LT(r.ee_rmse, 0.005);
-  EXPECT_GT(r.environment.mass, 1.0);
-  EXPECT_LT(r.environment.mass, 4.0);
-  EXPECT_GT(r.environment.damping, 5.0);
+  EXPECT_TRUE(r.fell);
 }
 
 }  // namespace

@@ -30,6 +30,11 @@ struct InteractionTask {
   Eigen::Vector3d p_d = Eigen::Vector3d::Zero();             // desired EE position [m, world]
   Eigen::Vector3d pdot_d = Eigen::Vector3d::Zero();          // desired EE velocity [m/s]
   Eigen::Matrix3d task_frame = Eigen::Matrix3d::Identity();  // PD gain axes (columns, world)
+  // A mechanism holding the handle on its path (rail, hinge) across v: the guide of
+  // model::EnvironmentParameters, anchored at p_d; task structure, the same for every
+  // controller. 0 = a free object (a held payload).
+  double guide_mass = 0.0;                            // [kg]
+  double guide_stiffness = 0.0, guide_damping = 0.0;  // [N/m], [N s/m]
 };
 
 struct InteractionMeasurement {
@@ -42,6 +47,13 @@ struct InteractionMeasurement {
   bool force_valid = true;
 };
 
+// The two contributions to the force along v of the last update [N], for logs and the paper's
+// Fig. 4: `feedback` is the PD term (PD and MIAC: v^T f_ee; MRAC: k_s sigma), `adaptive` the
+// adapted one (MRAC: Y pi^; PD and MIAC: 0).
+struct InteractionTerms {
+  double feedback = 0.0, adaptive = 0.0;
+};
+
 class InteractionController {
  public:
   virtual ~InteractionController() = default;
@@ -51,6 +63,10 @@ class InteractionController {
   // kept). Returns false, leaving `out` unchanged, on non-finite or invalid input.
   virtual bool update(double dt, const InteractionTask& task, const InteractionMeasurement& meas,
                       model::EnvironmentParameters& out) = 0;
+  const InteractionTerms& terms() const { return terms_; }
+
+ protected:
+  InteractionTerms terms_;
 };
 
 class PdInteraction : public InteractionController {

@@ -11,6 +11,20 @@
 // with N_w = d(J^T w)/dq for a fixed world vector w and the point-acceleration derivatives of
 // model/README.md ("Environment terms"). Units: m [kg], b [N s/m], k [N/m], f_s [N], x0 [m],
 // f_ee [N] (world). m, b, k must be >= 0 (a negative m can make Mt indefinite).
+//
+// Guide (our addition, paper eq. 7 with v a principal direction of the 3-D impedance): a
+// mechanism that holds the handle on its path (a rail, a door hinge) resists motion across v.
+// With P = I - v v^T the robot then also supplies
+//   f_g = P (m_g pddot + d_g pdot + k_g (p - p_g)),   pddot = J qddot + Jdot qdot,
+// i.e. Mt gains m_g J^T P J and the right-hand side -J^T P (m_g Jdot qdot + d_g pdot +
+// k_g (p - p_g)). m_g [kg], k_g [N/m], d_g [N s/m] >= 0, anchor p_g [m, world] (the path point).
+// The rigid guide is approximated by a heavy, stiff, damped point: a large m_g keeps the mode
+// sqrt(k_g / m_g) slow enough for the long RK4 intervals of the MPC grid, where a stiff
+// spring alone (no m_g) would make the rollout diverge. Without the guide the model cannot
+// know that the handle carries the robot's weight when it leans on it, and pushing a guided
+// handle makes the balancing MPC lie down on it (issue 5). Derivatives: N_(f_g) joins N_w,
+// -J^T P (m_g dpddot/dq + d_g dpdot/dq + k_g J) joins dqddot/dq and -J^T P (m_g dpddot/dqdot +
+// d_g J) joins dqddot/dqdot (at fixed qddot, as lambda's).
 #pragma once
 
 #include <Eigen/Core>
@@ -25,6 +39,9 @@ struct EnvironmentParameters {
   double equilibrium = 0.0;                                 // x0 [m]
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();     // v, unit, world
   Eigen::Vector3d virtual_force = Eigen::Vector3d::Zero();  // f_ee [N], world
+  double guide_mass = 0.0;                                  // m_g [kg]
+  double guide_stiffness = 0.0, guide_damping = 0.0;        // k_g [N/m], d_g [N s/m]
+  Eigen::Vector3d guide_anchor = Eigen::Vector3d::Zero();   // p_g [m], world
 };
 
 // Forward dynamics into data.qdd; data.env_lambda receives the interaction force lambda [N].

@@ -49,9 +49,11 @@ struct RobotData {
   Eigen::VectorXd external_force;
   Eigen::VectorXd qdd;  // forward dynamics result [rad/s^2]
   // environment dynamics (environment_dynamics.h) workspace
-  Eigen::MatrixXd env_jacobian, env_jacobian_r, env_n;    // 3 x nv, 3 x nv, nv x nv
-  Eigen::VectorXd env_j, env_dlambda_dq, env_dlambda_dv;  // nv
-  double env_lambda = 0.0;                                // interaction force [N]
+  Eigen::MatrixXd env_jacobian, env_jacobian_r, env_n;        // 3 x nv, 3 x nv, nv x nv
+  Eigen::VectorXd env_j, env_dlambda_dq, env_dlambda_dv;      // nv
+  Eigen::MatrixXd env_guide_dq, env_guide_dv;                 // 3 x nv: d f_g / dq, d f_g / dqdot
+  Eigen::Vector3d env_guide_force = Eigen::Vector3d::Zero();  // f_g [N, world]
+  double env_lambda = 0.0;                                    // interaction force [N]
   // [dqdd/dq, dqdd/dv, dqdd/du] (nv x (2 nv + nu)), row-major for the multi-column Cholesky
   // solve; read it through the three views below.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rhs;

@@ -52,6 +52,12 @@ struct Scenario {
   // Interaction (with an interaction controller, `aimpc run --controller`): the manipulation
   // direction v (world, normalized) along which the 1-D environment is modelled.
   Eigen::Vector3d interaction_direction = Eigen::Vector3d::UnitZ();
+  // The mechanism holding a grasped handle on its path across v (a rail, a door hinge), as the
+  // MPC model's guide (model/environment_dynamics.h): a heavy, stiff, damped point across v.
+  // Task structure, not an estimate: the same for every controller. 0 = a free object.
+  double guide_mass = 0.0;       // [kg]
+  double guide_stiffness = 0.0;  // [N/m]
+  double guide_damping = 0.0;    // [N s/m]
   // A payload rigidly held at the grasp point in the truth model only [kg] (unknown to the MPC).
   double payload_mass = 0.0;
   // Momentum observer on the MEASURED torques for the end-effector force estimate [1/s].
