@@ -8,6 +8,6 @@ add_library(aimpc_sim
   src/closed_loop.cpp
   src/door_scene.cpp)
 target_include_directories(aimpc_sim PUBLIC include)
-target_link_libraries(aimpc_sim PUBLIC aimpc::interaction aimpc::mpc aimpc::model mujoco::mujoco fmt::fmt)
+target_link_libraries(aimpc_sim PUBLIC aimpc::tasks aimpc::interaction aimpc::mpc aimpc::model mujoco::mujoco fmt::fmt)
 target_compile_definitions(aimpc_sim PRIVATE AIMPC_DEFAULT_MODELS_DIR="${AIMPC_MODELS_DIR}")
 add_library(aimpc::sim ALIAS aimpc_sim)

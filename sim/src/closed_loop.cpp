@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "aimpc/interaction/augmented_jacobian_force.h"
@@ -18,10 +19,13 @@
 #include "aimpc/ocp/robot_environment_dynamics.h"
 #include "aimpc/ocp/robot_problem.h"
 #include "aimpc/sim/ballbot_state.h"
+#include "aimpc/sim/door_scene.h"
 #include "aimpc/sim/measurement_model.h"
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/robot_model_builder.h"
 #include "aimpc/sim/statistics.h"
+#include "aimpc/tasks/door_task.h"
+#include "aimpc/tasks/time_optimal_profile.h"
 
 namespace aimpc::sim {
 
@@ -35,6 +39,10 @@ const char* toString(TaskType t) {
       return "reach";
     case TaskType::kPush:
       return "push";
+    case TaskType::kDoor:
+      return "door";
+    case TaskType::kLift:
+      return "lift";
   }
   return "unknown";
 }
@@ -72,8 +80,23 @@ double timeOptimalRestToRest(double t, double distance, double vmax, double amax
 class TaskReference {
  public:
   TaskReference(const Scenario& s, const model::RobotModel& m, const Eigen::VectorXd& x0,
-                const Eigen::Vector3d& ee0, const Eigen::Vector4d& ee_quat0)
-      : s_(s), m_(m), x0_(x0), ee0_(ee0), quat0_(ee_quat0) {}
+                const Eigen::Vector3d& ee0, const Eigen::Vector4d& ee_quat0,
+                const tasks::DoorTask* door)
+      : s_(s), m_(m), x0_(x0), ee0_(ee0), quat0_(ee_quat0), door_(door) {
+    if (s.task == TaskType::kLift)
+      lift_ = tasks::TimeOptimalProfile::plan(0.0, 0.0, s.lift_height, s.lift_max_velocity,
+                                              s.lift_max_acceleration);
+  }
+  // The lift's height offset [m] and its rate and acceleration at task time t.
+  void lift(double t, double& h, double& hd, double& hdd) const {
+    h = hd = hdd = 0.0;
+    if (lift_) lift_->sample(t - s_.lift_start, h, hd, hdd);
+  }
+  // Door-angle reference at absolute task time t (>= now, along the current plan).
+  void doorAngle(double t, double& th, double& thd, double& thdd) const {
+    door_->angleAhead(std::max(0.0, t - now_), th, thd, thdd);
+  }
+  void setNow(double task_time) { now_ = task_time; }
 
   void state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
     x = x0_;
@@ -94,6 +117,15 @@ class TaskReference {
       x[m_.nv() + w.dof_x] = rate * s_.interaction_direction.x();
       x[m_.nv() + w.dof_y] = rate * s_.interaction_direction.y();
     }
+    if (s_.task == TaskType::kDoor && door_->started() && t >= 0.0) {
+      double th, thd, thdd;
+      doorAngle(t, th, thd, thdd);
+      const Eigen::Vector2d b = door_->ballPosition(th), bv = door_->ballVelocity(th, thd);
+      x[w.dof_x] = b.x();
+      x[w.dof_y] = b.y();
+      x[m_.nv() + w.dof_x] = bv.x();
+      x[m_.nv() + w.dof_y] = bv.y();
+    }
     if (s_.task == TaskType::kDrive) {
       double a, da;
       quintic(t / s_.move_time, a, da);
@@ -105,6 +137,17 @@ class TaskReference {
     }
   }
   Eigen::Vector3d eePosition(double t) const {
+    if (s_.task == TaskType::kDoor) {
+      if (!door_->started() || t < 0.0) return ee0_;
+      double th, thd, thdd;
+      doorAngle(t, th, thd, thdd);
+      return door_->gripperPosition(th);
+    }
+    if (s_.task == TaskType::kLift) {
+      double h, hd, hdd;
+      lift(t, h, hd, hdd);
+      return ee0_ + Eigen::Vector3d(0.0, 0.0, h);
+    }
     if (s_.task == TaskType::kPush)
       return ee0_ + timeOptimalRestToRest(t, s_.push_distance, s_.push_max_velocity,
                                           s_.push_max_acceleration) *
@@ -131,7 +174,8 @@ class TaskReference {
     x0_[w.dof_y] = ball.y();
   }
   bool reaching(double t) const {
-    if (s_.task == TaskType::kPush) return t >= 0.0;  // the whole task
+    if (s_.task == TaskType::kPush || s_.task == TaskType::kDoor || s_.task == TaskType::kLift)
+      return t >= 0.0;  // the whole task
     return s_.task == TaskType::kReach && t >= s_.reach_start &&
            t <= s_.reach_start + s_.reach_period;
   }
@@ -160,6 +204,9 @@ class TaskReference {
   Eigen::VectorXd x0_;
   Eigen::Vector3d ee0_;
   Eigen::Vector4d quat0_;
+  const tasks::DoorTask* door_;
+  std::optional<tasks::TimeOptimalProfile> lift_;
+  double now_ = 0.0;
   std::vector<double> times_;
   std::vector<Eigen::VectorXd> states_, inputs_;
   std::vector<Eigen::Vector3d> positions_;
@@ -174,6 +221,17 @@ Eigen::Vector3d graspForce(const mjModel* m, const mjData* d, int eq) {
   for (int i = 0, row = 0; i < d->nefc && row < 3; ++i)
     if (d->efc_type[i] == mjCNSTR_EQUALITY && d->efc_id[i] == eq) f[row++] = -d->efc_force[i];
   return f;
+}
+
+// "geom_a / geom_b" of the first contact that involves a door_frame_* geom.
+std::string frameContactPair(const mjModel* m, const mjData* d) {
+  for (int i = 0; i < d->ncon; ++i) {
+    const char* a = mj_id2name(m, mjOBJ_GEOM, d->contact[i].geom1);
+    const char* b = mj_id2name(m, mjOBJ_GEOM, d->contact[i].geom2);
+    const std::string sa = a ? a : "?", sb = b ? b : "?";
+    if (sa.rfind("door_frame", 0) == 0 || sb.rfind("door_frame", 0) == 0) return sa + " / " + sb;
+  }
+  return "";
 }
 
 double tiltDeg(const model::RobotModel& m, const Eigen::VectorXd& x) {
@@ -204,7 +262,9 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   truth->body_inertia[3 * base_body + 2] *= o.profile.base_mass_scale;
   for (int i = 0; i < 3; ++i)
     truth->body_ipos[3 * base_body + i] += o.profile.base_com_offset[i];
-  if (sc.payload_mass > 0.0) {  // a point mass at the grasp site, rigid on the gripper
+  // A point mass at the grasp site, rigid on the gripper (inertia about the new COM kept: a
+  // compact payload). The lift grasps it when its task starts; otherwise it is there from t = 0.
+  const auto addPayload = [&]() {
     const int gb = mj_name2id(truth.get(), mjOBJ_BODY, "gripper");
     const int gs = mj_name2id(truth.get(), mjOBJ_SITE, "grasp");
     if (gb < 0 || gs < 0) throw MujocoError("truth model: gripper body or grasp site missing");
@@ -212,8 +272,10 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     for (int i = 0; i < 3; ++i)
       truth->body_ipos[3 * gb + i] =
           (m0 * truth->body_ipos[3 * gb + i] + sc.payload_mass * truth->site_pos[3 * gs + i]) / m1;
-    truth->body_mass[gb] = m1;  // (inertia about the new COM kept: a compact payload)
-  }
+    truth->body_mass[gb] = m1;
+  };
+  if (sc.payload_mass > 0.0 && sc.task != TaskType::kLift) addPayload();
+  if (sc.task == TaskType::kDoor) applyDoorParameters(truth.get(), sc.door_overrides);
   if (o.controller && o.realtime)
     throw std::invalid_argument("an interaction controller runs in the sync mode only (for now)");
   const MjDataPtr d = makeData(truth.get());
@@ -244,11 +306,20 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   model::forwardKinematics(robot, kin, x_up.head(nv));
   const model::FramePose pose0 = model::framePose(robot, kin, grasp);
   const Eigen::Quaterniond q0(pose0.rotation);
+  tasks::DoorTaskSettings door_settings;
+  door_settings.target = sc.door_target_deg * M_PI / 180.0;
+  door_settings.max_rate = sc.door_max_rate;
+  door_settings.max_acceleration = sc.door_max_acceleration;
+  door_settings.nominal_radius = sc.door_nominal_radius;
+  door_settings.ball_arc = sc.door_ball_arc;
+  door_settings.ekf.measurement_std = std::max(1e-3, o.profile.imu_angle_noise * 1.2);
+  tasks::DoorTask door(door_settings);
   TaskReference task(sc, robot, x0, pose0.translation,
-                     Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()));
+                     Eigen::Vector4d(q0.w(), q0.x(), q0.y(), q0.z()), &door);
 
   ocp::RobotProblemSettings weights = ocp::defaultRobotProblemSettings(robot);
-  if (sc.task == TaskType::kReach || sc.task == TaskType::kPush) {
+  if (sc.task == TaskType::kReach || sc.task == TaskType::kPush || sc.task == TaskType::kDoor ||
+      sc.task == TaskType::kLift) {
     weights.end_effector_cost = true;
     weights.end_effector_weights << sc.ee_position_weight, sc.ee_position_weight,
         sc.ee_position_weight, sc.ee_orientation_weight, sc.ee_orientation_weight,
@@ -258,6 +329,11 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       weights.state_weights[i] = 1.0;
       weights.terminal_weights[i] = 10.0;
     }
+    if (sc.task == TaskType::kDoor && sc.door_ball_weight > 0.0)
+      for (const int i : {w.dof_x, w.dof_y}) {
+        weights.state_weights[i] = sc.door_ball_weight;
+        weights.terminal_weights[i] = 10.0 * sc.door_ball_weight;
+      }
   }
   ocp::OptimalControlProblem problem = ocp::makeRobotProblem(robot, weights);
   auto* robot_dynamics = dynamic_cast<ocp::RobotDynamics*>(problem.dynamics.get());
@@ -320,7 +396,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   log << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status"
       << ",f_ee_x,f_ee_y,f_ee_z,env_mass,env_damping,env_stiffness,env_static_force"
       << ",term_feedback,term_adaptive,force_est_x,force_est_y,force_est_z"
-      << ",grasp_force_x,grasp_force_y,grasp_force_z\n";
+      << ",grasp_force_x,grasp_force_y,grasp_force_z,door_ref_deg,door_est_deg,door_true_deg\n";
   timing << "time,solve_ms,status,iterations,cost\n";
   log.precision(9);
   timing.precision(9);
@@ -338,6 +414,11 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   bool task_started = false;
   double interaction_x0 = 0.0;
   bool rebase_pending = false;
+  Eigen::Vector3d door_grasp0 = Eigen::Vector3d::Zero();
+  double door_ref_deg = 0.0, door_est_deg = 0.0, door_true_deg = 0.0;
+  double door_sq_est = 0.0, door_sq_true = 0.0, lift_sq = 0.0;
+  long door_n = 0, lift_n = 0, grasp_force_n = 0;
+  double grasp_force_sum = 0.0;
   const Eigen::Vector2d path = sc.goal - start;
   const auto wall_start = Clock::now();
   for (long step = 0; step <= steps; ++step) {
@@ -359,6 +440,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
             rb.transpose() * (pg - pb);
         truth->eq_active[grasp_eq] = 1;
       }
+      if (sc.task == TaskType::kLift && sc.payload_mass > 0.0) addPayload();
     }
     if (task_started) {
       r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);
@@ -394,9 +476,43 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     const Eigen::Vector3d ee_measured = model::framePose(robot, kin, grasp).translation;
     if (rebase_pending) {  // the grasp-point reference starts at the measured grasp point
       task.rebaseEndEffector(ee_measured);
-      if (sc.task == TaskType::kPush) task.rebaseBall(Eigen::Vector2d(xm[w.dof_x], xm[w.dof_y]));
+      const Eigen::Vector2d ball_measured(xm[w.dof_x], xm[w.dof_y]);
+      if (sc.task == TaskType::kPush || sc.task == TaskType::kDoor) task.rebaseBall(ball_measured);
+      if (sc.task == TaskType::kDoor) door.start(ee_measured, ball_measured);
       interaction_x0 = sc.interaction_direction.dot(task.eePosition(0.0));
+      door_grasp0 = ee_measured;
       rebase_pending = false;
+    } else if (sc.task == TaskType::kDoor && task_started) {
+      door.update(dt, ee_measured);
+    }
+    task.setNow(tau);
+    if (sc.task == TaskType::kDoor && task_started) {
+      const DoorTruth truth_door = doorTruth(truth.get(), d.get());
+      const double th_d = door.desiredAngle(), th_e = door.estimatedAngle();
+      door_ref_deg = th_d * 180.0 / M_PI;
+      door_est_deg = th_e * 180.0 / M_PI;
+      door_true_deg = truth_door.angle * 180.0 / M_PI;
+      door_sq_est += (door_ref_deg - door_est_deg) * (door_ref_deg - door_est_deg);
+      door_sq_true += (door_ref_deg - door_true_deg) * (door_ref_deg - door_true_deg);
+      ++door_n;
+      r.door_final_error_estimated_deg = sc.door_target_deg - door_est_deg;
+      r.door_final_error_true_deg = sc.door_target_deg - door_true_deg;
+      r.door_max_angle_deg = std::max(r.door_max_angle_deg, door_true_deg);
+      if (const int c = frameContacts(truth.get(), d.get()); c > 0 && r.fault.empty()) {
+        r.frame_contact = true;
+        r.fault = fmt::format("touched the door frame at t = {:.3f} s ({} contact(s), {})", t, c,
+                              frameContactPair(truth.get(), d.get()));
+      }
+    }
+    if (sc.task == TaskType::kLift && task_started) {
+      const double e = ee_ref.z() - ee.z();
+      lift_sq += e * e;
+      ++lift_n;
+      r.lift_final_error = e;
+    }
+    if (r.frame_contact) {
+      r.sim_time = t;
+      break;
     }
     // End-effector force estimate from the measured torques of the previous tick.
     if (step == 0) {
@@ -424,6 +540,19 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       it.xdot_d = v.dot(it.pdot_d);
       it.xddot_d = v.dot(prp - 2 * pr + prm) / (h * h);
       it.x0 = interaction_x0;
+      if (sc.task == TaskType::kDoor) {
+        double th, thd, thdd;
+        task.doorAngle(tau, th, thd, thdd);
+        it.direction = door.direction(th);
+        it.task_frame = door.taskFrame(th);
+        it.p_d = door.gripperPosition(th);
+        it.pdot_d = door.gripperVelocity(th, thd);
+        const Eigen::Vector3d a_d = door.gripperAcceleration(th, thd, thdd);
+        it.x_d = it.direction.dot(it.p_d);
+        it.xdot_d = it.direction.dot(it.pdot_d);
+        it.xddot_d = it.direction.dot(a_d);
+        it.x0 = it.direction.dot(door_grasp0);
+      }
       it.guide_mass = sc.guide_mass;
       it.guide_stiffness = sc.guide_stiffness;
       it.guide_damping = sc.guide_damping;
@@ -523,7 +652,14 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
           << ',' << env_params.stiffness << ',' << env_params.static_force << ',' << terms.feedback
           << ',' << terms.adaptive << ',' << -lambda_est.x() << ',' << -lambda_est.y() << ','
           << -lambda_est.z() << ',' << grasp_force.x() << ',' << grasp_force.y() << ','
-          << grasp_force.z() << '\n';
+          << grasp_force.z() << ',' << door_ref_deg << ',' << door_est_deg << ',' << door_true_deg
+          << '\n';
+      if (task_started && grasp_eq >= 0) {
+        const double fn = grasp_force.norm();
+        r.grasp_force_max = std::max(r.grasp_force_max, fn);
+        grasp_force_sum += fn;
+        ++grasp_force_n;
+      }
     }
     mj_step(truth.get(), d.get());
     if (const std::string warn = activeWarning(d.get()); !warn.empty()) {
@@ -555,6 +691,10 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
   }
   r.ee_rmse = ee_n ? std::sqrt(ee_sq / ee_n) : 0.0;
+  r.door_rmse_estimated_deg = door_n ? std::sqrt(door_sq_est / door_n) : 0.0;
+  r.door_rmse_true_deg = door_n ? std::sqrt(door_sq_true / door_n) : 0.0;
+  r.lift_rmse = lift_n ? std::sqrt(lift_sq / lift_n) : 0.0;
+  r.grasp_force_mean = grasp_force_n ? grasp_force_sum / grasp_force_n : 0.0;
   if (force_n > 0) r.ee_force_estimate = force_sum / force_n;
   r.environment = env_params;
   log.flush();
@@ -567,7 +707,7 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
   for (size_t i = 0; i < r.sim_warnings.size(); ++i)
     warnings += (i ? ", \"" : "\"") + r.sim_warnings[i] + "\"";
   warnings += "]";
-  return fmt::format(
+  std::string json = fmt::format(
       "{{\n  \"scenario\": \"{}\",\n  \"task\": \"{}\",\n  \"profile\": \"{}\",\n  \"mode\": "
       "\"{}\",\n"
       "  \"seed\": {},\n  \"success\": {},\n  \"fell\": {},\n  \"fault\": \"{}\",\n"
@@ -594,6 +734,21 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
       o.controller ? o.controller->name() : "none", r.environment.mass, r.environment.damping,
       r.environment.stiffness, r.environment.static_force, r.environment.virtual_force.x(),
       r.environment.virtual_force.y(), r.environment.virtual_force.z());
+  // task-specific metrics, before the closing brace
+  std::string extra = fmt::format(",\n  \"grasp_force_n\": {{\"mean\": {:.4f}, \"max\": {:.4f}}}",
+                                  r.grasp_force_mean, r.grasp_force_max);
+  if (o.scenario.task == TaskType::kDoor)
+    extra += fmt::format(
+        ",\n  \"door\": {{\"rmse_estimated_deg\": {:.4f}, \"rmse_true_deg\": {:.4f}, "
+        "\"final_error_estimated_deg\": {:.4f}, \"final_error_true_deg\": {:.4f}, "
+        "\"max_angle_deg\": {:.4f}, \"frame_contact\": {}}}",
+        r.door_rmse_estimated_deg, r.door_rmse_true_deg, r.door_final_error_estimated_deg,
+        r.door_final_error_true_deg, r.door_max_angle_deg, r.frame_contact);
+  if (o.scenario.task == TaskType::kLift)
+    extra += fmt::format(",\n  \"lift\": {{\"height_rmse_m\": {:.5f}, \"final_error_m\": {:.5f}}}",
+                         r.lift_rmse, r.lift_final_error);
+  json.insert(json.size() - 3, extra);  // before "\n}\n"
+  return json;
 }
 
 }  // namespace aimpc::sim

@@ -189,3 +189,34 @@ TEST(PushWithoutGuide, PdFalls) {
 
 }  // namespace
 }  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+
+// The light door (issue 6, the short CI version: sim profile, PD and MRAC): the door EKF and the
+// re-planned time-optimal profile open it to 70 deg without a fall or a frame contact; MRAC
+// tracks the door angle at least twice as well as the PD baseline and ends within 1 deg.
+RunSummary door(const std::string& scenario, const std::string& controller) {
+  RunOptions o = options(scenario, "sim");
+  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath(controller));
+  o.controller = config::readController(doc.root(), 0.001);
+  return run(o);
+}
+
+TEST(Door, LightDoorOpensWithMracTwiceAsWellAsPd) {
+  const RunSummary pd = door("door_light", "pd"), mrac = door("door_light", "mrac");
+  for (const RunSummary* r : {&pd, &mrac}) {
+    ASSERT_TRUE(r->succeeded()) << r->fault;
+    EXPECT_FALSE(r->frame_contact);
+    EXPECT_GT(r->door_rmse_estimated_deg, 0.0);
+  }
+  EXPECT_LT(std::abs(mrac.door_final_error_true_deg), 1.0);
+  EXPECT_LT(mrac.door_rmse_true_deg, 1.5);  // the issue's goal for the light door
+  EXPECT_GT(pd.door_rmse_estimated_deg, 2.0 * mrac.door_rmse_estimated_deg);
+  // the light door needs 10-15 N at the handle (models/truth/door.xml)
+  EXPECT_GT(mrac.grasp_force_mean, 8.0);
+  EXPECT_LT(mrac.grasp_force_mean, 20.0);
+}
+
+}  // namespace
+}  // namespace aimpc::sim

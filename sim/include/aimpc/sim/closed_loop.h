@@ -55,9 +55,19 @@ struct RunSummary {
   // augmented Jacobian, mean over the last second, and the force the truth world applied [N].
   Eigen::Vector3d ee_force_estimate = Eigen::Vector3d::Zero();
   Eigen::Vector3d ee_force_applied = Eigen::Vector3d::Zero();
+  // door: door-angle RMSE of desired vs EKF-estimated and vs true angle, final errors (target
+  // minus angle at the end), the largest true angle [deg]; frame_contact ends the run.
+  double door_rmse_estimated_deg = 0.0, door_rmse_true_deg = 0.0;
+  double door_final_error_estimated_deg = 0.0, door_final_error_true_deg = 0.0;
+  double door_max_angle_deg = 0.0;
+  bool frame_contact = false;
+  // lift: grasp-point height error (reference minus true) RMSE and at the end [m]
+  double lift_rmse = 0.0, lift_final_error = 0.0;
+  // |force through the grasp| (truth), mean and largest over the task [N]
+  double grasp_force_mean = 0.0, grasp_force_max = 0.0;
   // The environment terms the controller handed to the MPC at the end of the run.
   model::EnvironmentParameters environment;
-  bool succeeded() const { return !fell && fault.empty(); }
+  bool succeeded() const { return !fell && !frame_contact && fault.empty(); }
 };
 
 // Runs the scenario. log: CSV rows every log_period (time first); timing: one CSV row per MPC

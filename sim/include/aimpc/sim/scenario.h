@@ -6,9 +6,11 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "aimpc/sim/door_scene.h"
+
 namespace aimpc::sim {
 
-enum class TaskType { kBalance, kDrive, kReach, kPush };
+enum class TaskType { kBalance, kDrive, kReach, kPush, kDoor, kLift };
 
 struct Scenario {
   std::string name = "balance";
@@ -32,6 +34,25 @@ struct Scenario {
   double push_distance = 0.5;                                    // [m]
   double push_max_velocity = 0.15, push_max_acceleration = 0.3;  // [m/s], [m/s^2]
   std::string scene;                                             // "" = models/truth/ballbot.xml
+  // door (paper V.B): the gripper grasps the handle of models/truth/door.xml when the task
+  // starts and opens the door to door_target_deg. The door-angle reference comes from the
+  // time-optimal profile (|thetadot| <= door_max_rate, |thetaddot| <= door_max_acceleration)
+  // re-planned every tick from the previous reference; the door EKF (tasks/door_ekf.h)
+  // estimates hinge, radius and angle from the measured grasp point, starting from the
+  // nominal radius; the grasp-point reference lies on the estimated arc and v is its tangent.
+  // door_ball_arc: the ball follows the handle's arc shifted by the start offset, so that the
+  // base passes the frame (the paper's heavy door). door_overrides change the truth scene only.
+  double door_target_deg = 70.0;                              // [deg]
+  double door_max_rate = 0.25, door_max_acceleration = 0.25;  // [rad/s], [rad/s^2]
+  double door_nominal_radius = 0.75;                          // [m] the EKF's prior
+  bool door_ball_arc = true;
+  double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
+  DoorSceneParameters door_overrides;
+  // lift (paper V.C): the payload (payload_mass, truth only) is grasped when the task starts;
+  // from lift_start on the grasp point rises lift_height on a time-optimal rest-to-rest profile
+  // (|v| <= lift_max_velocity, |a| <= lift_max_acceleration) and is held there.
+  double lift_height = 0.3, lift_start = 1.0;                   // [m], [s] task time
+  double lift_max_velocity = 0.1, lift_max_acceleration = 0.2;  // [m/s], [m/s^2]
   // closed loop
   double mpc_period = 0.005;    // [s] between MPC updates
   double mpc_latency = 0.0;     // [s] solve-to-apply delay (sync)

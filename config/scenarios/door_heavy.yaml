@@ -1,0 +1,38 @@
+# Open the heavy door of models/truth/door.xml to 70 deg (paper V.B): the gripper grasps the
+# handle when the task starts; the door EKF estimates hinge, radius and angle from the gripper;
+# the door-angle reference is the time-optimal profile re-planned every tick. Heavy door
+# (overrides below: 4.2 kg box, damping 30 N m s/rad, friction 9.5 N m: about 22.7 N).
+name: door_heavy
+task: door
+scene: door                  # models/truth/door.xml
+duration: 9.0                # [s] task time (the profile takes 5.9 s)
+initial:
+  arm: [0.0, 0.3, 0.6]       # [rad]
+  base_pitch: 0.0            # [rad]
+  base_roll: 0.0             # [rad]
+interaction:
+  direction: [1.0, 0.0, 0.0] # unused by the door (v is the estimated arc's tangent)
+  # The hinge holds the handle across v: the MPC model's guide (see push.yaml).
+  guide_mass: 50.0           # [kg]
+  guide_stiffness: 2000.0    # [N/m]
+  guide_damping: 400.0       # [N s/m]
+door:
+  target_deg: 70.0           # [deg]
+  max_rate: 0.25             # [rad/s]
+  max_acceleration: 0.25     # [rad/s^2]
+  nominal_radius: 0.75       # [m] the EKF's prior radius
+  ball_arc: true             # the ball follows the handle's arc (clears the frame)
+  ball_weight: 1000.0        # [1/m^2] MPC weight of the ball position (default 100)
+  position_weight: 1.0e5     # [1/m^2]
+  orientation_weight: 50.0   # [-]
+  scene:                     # overrides of the truth scene (sim/door_scene.h)
+    box_mass: 4.2            # [kg]
+    hinge_damping: 30.0      # [N m s/rad]
+    hinge_frictionloss: 9.5  # [N m]
+loop:
+  mpc_period: 0.005          # [s]
+  mpc_latency: 0.0           # [s]
+  log_period: 0.01           # [s]
+  fall_tilt_deg: 30.0        # [deg]
+  offset_observer_gain: 5.0  # [1/s] frozen when the task starts
+  settle_time: 2.0           # [s]
