@@ -21,11 +21,14 @@ std::string scenarioPath(const std::string& s) {
 sim::Scenario readScenario(const YamlNode& node) {
   sim::Scenario s;
   s.name = node.string("name");
-  const std::string task = node.choice("task", {"balance", "drive", "reach", "push"});
+  const std::string task =
+      node.choice("task", {"balance", "drive", "reach", "push", "door", "lift"});
   s.task = task == "balance" ? sim::TaskType::kBalance
            : task == "drive" ? sim::TaskType::kDrive
            : task == "reach" ? sim::TaskType::kReach
-                             : sim::TaskType::kPush;
+           : task == "push"  ? sim::TaskType::kPush
+           : task == "door"  ? sim::TaskType::kDoor
+                             : sim::TaskType::kLift;
   s.scene = node.stringOr("scene", "");
   s.duration = node.number("duration", Range{0.0, 3600.0, false, true});
   const YamlNode init = node.child("initial");
@@ -53,6 +56,43 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.push_max_acceleration = push.number("max_acceleration", greaterThan(0.0));
     s.ee_position_weight = push.number("position_weight", nonNegative());
     s.ee_orientation_weight = push.number("orientation_weight", nonNegative());
+  }
+  if (s.task == sim::TaskType::kDoor) {
+    const YamlNode door = node.child("door");
+    s.door_target_deg = door.number("target_deg", Range{0.0, 120.0, false, true});
+    s.door_max_rate = door.number("max_rate", greaterThan(0.0));
+    s.door_max_acceleration = door.number("max_acceleration", greaterThan(0.0));
+    s.door_nominal_radius = door.number("nominal_radius", inRange(0.2, 2.0));
+    s.door_ball_arc = door.boolean("ball_arc");
+    s.door_ball_weight = door.numberOr("ball_weight", 0.0, nonNegative());
+    s.ee_position_weight = door.number("position_weight", nonNegative());
+    s.ee_orientation_weight = door.number("orientation_weight", nonNegative());
+    if (door.has("scene")) {
+      const YamlNode o = door.child("scene");
+      sim::DoorSceneParameters& p = s.door_overrides;
+      const auto opt = [&](const char* key, std::optional<double>& out, const Range& r) {
+        if (o.has(key)) out = o.number(key, r);
+      };
+      opt("leaf_mass", p.leaf_mass, greaterThan(0.0));
+      opt("leaf_width", p.leaf_width, greaterThan(0.0));
+      opt("leaf_height", p.leaf_height, greaterThan(0.0));
+      opt("box_mass", p.box_mass, nonNegative());
+      if (o.has("box_position")) p.box_position = vec3(o, "box_position", inRange(-3.0, 3.0));
+      opt("hinge_damping", p.hinge_damping, nonNegative());
+      opt("hinge_frictionloss", p.hinge_frictionloss, nonNegative());
+      opt("hinge_stiffness", p.hinge_stiffness, nonNegative());
+      opt("handle_radius", p.handle_radius, greaterThan(0.0));
+      o.finish();
+    }
+  }
+  if (s.task == sim::TaskType::kLift) {
+    const YamlNode lift = node.child("lift");
+    s.lift_height = lift.number("height", inRange(-1.0, 1.0));
+    s.lift_start = lift.number("start", nonNegative());
+    s.lift_max_velocity = lift.number("max_velocity", greaterThan(0.0));
+    s.lift_max_acceleration = lift.number("max_acceleration", greaterThan(0.0));
+    s.ee_position_weight = lift.number("position_weight", nonNegative());
+    s.ee_orientation_weight = lift.number("orientation_weight", nonNegative());
   }
   const YamlNode loop = node.child("loop");
   s.mpc_period = loop.number("mpc_period", inRange(0.001, 1.0));
