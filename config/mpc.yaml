@@ -2,7 +2,7 @@
 # required, unknown keys are errors.
 horizon: 1.5                 # [s] prediction horizon T
 grid:
-  intervals: 30              # number of intervals N over the horizon (>= 2)
+  intervals: 40              # number of intervals N over the horizon (>= 2)
   first_step: 0.01           # [s] first interval; later ones grow geometrically to fill T
 iterations_per_update: 1     # SLQ iterations per MPC update (the paper: 1)
 solver:

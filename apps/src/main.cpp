@@ -11,6 +11,7 @@
 
 #include "bench_dynamics.h"
 #include "bench_mpc.h"
+#include "bench_paper.h"
 #include "run_command.h"
 
 int main(int argc, char** argv) {
@@ -40,6 +41,20 @@ int main(int argc, char** argv) {
   bench_mpc->add_option("--config", mpc.config, "MPC settings YAML (default config/mpc.yaml)")
       ->check(CLI::ExistingFile);
 
+  aimpc::apps::BenchPaperOptions paper;
+  auto* bench_paper = bench->add_subcommand(
+      "paper", "The paper's door and lift experiments: table, summary and figures");
+  bench_paper->add_option("--out", paper.out, "output folder (default results/paper)");
+  bench_paper->add_option("--jobs", paper.jobs, "runs at a time (0 = one per hardware thread)")
+      ->check(CLI::Range(0, 256));
+  bench_paper->add_option("--profiles", paper.profiles, "profiles to run (default sim hardware)")
+      ->check(CLI::IsMember({"sim", "hardware"}));
+  bench_paper->add_option("--scenarios", paper.scenarios,
+                          "scenarios (default door_light door_heavy lift)");
+  bench_paper->add_option("--controllers", paper.controllers, "controllers (default pd miac mrac)");
+  bench_paper->add_option("--seed", paper.seed, "random seed of the sensor noise");
+  bench_paper->add_flag("!--no-plots", paper.plots, "skip the figures");
+
   aimpc::apps::RunCommandOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run one closed-loop scenario in MuJoCo");
   run_cmd->add_option("--scenario", run.scenario, "NAME (config/scenarios/NAME.yaml) or FILE")
@@ -64,6 +79,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (run_cmd->parsed()) return aimpc::apps::runCommand(run);
+    if (bench_paper->parsed()) return aimpc::apps::benchPaper(paper);
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));
     if (bench_mpc->parsed()) fmt::print("{}\n", aimpc::apps::benchMpc(mpc));
   } catch (const std::exception& e) {

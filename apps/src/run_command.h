@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "aimpc/sim/closed_loop.h"
+
 namespace aimpc::apps {
 
 struct RunCommandOptions {
@@ -19,5 +21,14 @@ struct RunCommandOptions {
 };
 
 int runCommand(const RunCommandOptions& options);
+
+// The pieces of runCommand, shared with `aimpc bench paper`:
+// the run options and the effective configuration text of `options` (throws on bad input,
+// naming the file, line and key path);
+void prepareRun(const RunCommandOptions& options, sim::RunOptions& run, std::string& effective);
+// one run writing out/effective_config.yaml, log.csv, timing.csv, summary.json; returns the
+// exit code (0 success, 1 task failure, 2 bad input or I/O, with `error` set).
+int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& out,
+                sim::RunSummary& summary, std::string& error);
 
 }  // namespace aimpc::apps

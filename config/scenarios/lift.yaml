@@ -5,7 +5,7 @@ name: lift
 task: lift
 duration: 8.0                # [s] task time
 initial:
-  arm: [0.0, 0.3, 0.6]       # [rad]
+  arm: [0.0, 0.7, 0.8]       # [rad] grasp point about 0.9 m high, lifted to 1.2 m
   base_pitch: 0.0            # [rad]
   base_roll: 0.0             # [rad]
 interaction:

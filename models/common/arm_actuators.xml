@@ -3,6 +3,6 @@
   <actuator>
     <motor name="shoulder_yaw_motor" joint="shoulder_yaw" gear="1" ctrllimited="true" ctrlrange="-20 20"/>
     <motor name="shoulder_pitch_motor" joint="shoulder_pitch" gear="1" ctrllimited="true" ctrlrange="-20 20"/>
-    <motor name="elbow_motor" joint="elbow" gear="1" ctrllimited="true" ctrlrange="-10 10"/>
+    <motor name="elbow_motor" joint="elbow" gear="1" ctrllimited="true" ctrlrange="-15 15"/>
   </actuator>
 </mujoco>

@@ -14,7 +14,14 @@ Mpc::Mpc(const ocp::OptimalControlProblem& problem, MpcSettings settings)
 
 MpcUpdate Mpc::update(double t, ocp::ConstVectorRef x, const ocp::Reference& ref) {
   MpcUpdate out;
+  const bool warm = solver_.hasSolution();
   out.solve = solver_.solve(t, x, ref, settings_.iterations_per_update);
+  if (warm && !solver::succeeded(out.solve.status) && x.allFinite()) {
+    solver_.reset();
+    out.solve = solver_.solve(t, x, ref, settings_.iterations_per_update);
+    out.restarted = true;
+    ++restarts_;
+  }
   ++updates_;
   if (solver::succeeded(out.solve.status) && solver_.hasSolution()) {
     copySolution(solver_, policy_);

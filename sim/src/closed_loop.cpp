@@ -588,6 +588,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
         solve_ms.push_back(ms);
         ++r.mpc_updates;
         last_status = solver::toString(up.solve.status);
+        if (up.restarted) ++r.mpc_restarts;
         timing << t << ',' << ms << ',' << last_status << ',' << up.solve.iterations << ','
                << up.solve.cost << '\n';
         if (up.published) {
@@ -713,7 +714,8 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
       "  \"seed\": {},\n  \"success\": {},\n  \"fell\": {},\n  \"fault\": \"{}\",\n"
       "  \"max_tilt_deg\": {:.4f},\n  \"sim_warnings\": {},\n"
       "  \"mpc_solve_ms\": {{\"p50\": {:.4f}, \"p99\": {:.4f}, \"max\": {:.4f}}},\n"
-      "  \"mpc_updates\": {},\n  \"mpc_failures\": {},\n  \"overruns\": {},\n"
+      "  \"mpc_updates\": {},\n  \"mpc_failures\": {},\n  \"mpc_restarts\": {},\n  \"overruns\": "
+      "{},\n"
       "  \"sim_time_s\": {:.4f},\n  \"wall_time_s\": {:.4f},\n  \"real_time_factor\": {:.3f},\n"
       "  \"settle_time_s\": {:.3f},\n  \"settle_max_tilt_deg\": {:.4f},\n"
       "  \"settle_drift_m\": {:.5f},\n  \"drift_m\": {:.5f},\n  \"final_error_m\": {:.5f},\n  "
@@ -726,8 +728,8 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
       "{:.4f}]}}\n}}\n",
       o.scenario.name, toString(o.scenario.task), o.profile.name, o.realtime ? "realtime" : "sync",
       o.seed, r.succeeded(), r.fell, r.fault, r.max_tilt_deg, warnings, r.solve_ms_p50,
-      r.solve_ms_p99, r.solve_ms_max, r.mpc_updates, r.mpc_failures, r.overruns, r.sim_time,
-      r.wall_time, r.real_time_factor, o.scenario.settle_time, r.settle_max_tilt_deg,
+      r.solve_ms_p99, r.solve_ms_max, r.mpc_updates, r.mpc_failures, r.mpc_restarts, r.overruns,
+      r.sim_time, r.wall_time, r.real_time_factor, o.scenario.settle_time, r.settle_max_tilt_deg,
       r.settle_drift, r.drift, r.final_error, r.overshoot, r.ee_rmse, r.ee_max_error,
       r.ee_force_estimate.x(), r.ee_force_estimate.y(), r.ee_force_estimate.z(),
       r.ee_force_applied.x(), r.ee_force_applied.y(), r.ee_force_applied.z(),

@@ -9,7 +9,7 @@ namespace {
 TEST(MpcSettings, ShippedFileLoads) {
   const YamlDocument doc = loadYamlFile(configDirectory() + "/mpc.yaml");
   const mpc::MpcSettings s = readMpcSettings(doc.root());
-  EXPECT_EQ(s.grid.intervals(), 30);
+  EXPECT_EQ(s.grid.intervals(), 40);
   EXPECT_NEAR(s.grid.horizon(), 1.5, 1e-12);
   EXPECT_NEAR(s.grid.steps.front(), 0.01, 1e-3);
   EXPECT_EQ(s.iterations_per_update, 1);

@@ -83,6 +83,26 @@ TEST(Mpc, NonFiniteDynamicsFailAndKeepTheLastGoodPolicy) {
   EXPECT_TRUE(mpc.update(0.01, Eigen::Vector2d(0.28, 0), p.ref).published);
 }
 
+// A warm start that diverges (here: one poisoned evaluation in its first rollout) is retried at
+// once from a cold start, and that update publishes; a persistent fault still publishes nothing.
+TEST(Mpc, FailedWarmStartIsRetriedFromAColdStart) {
+  PendulumSetup p;
+  MpcSettings s;
+  s.grid = solver::TimeGrid::uniform(30, 1.5);
+  Mpc mpc(p.problem, s);
+  ASSERT_TRUE(mpc.update(0.0, Eigen::Vector2d(0.3, 0), p.ref).published);
+  p.dyn->nan_evaluations = 1;
+  const MpcUpdate up = mpc.update(0.005, Eigen::Vector2d(0.29, 0), p.ref);
+  EXPECT_TRUE(up.restarted);
+  EXPECT_TRUE(up.published);
+  EXPECT_EQ(mpc.restarts(), 1);
+  EXPECT_EQ(mpc.failures(), 0);
+  EXPECT_EQ(p.dyn->nan_evaluations, 0);
+  const MpcUpdate next = mpc.update(0.01, Eigen::Vector2d(0.28, 0), p.ref);
+  EXPECT_FALSE(next.restarted);  // warm again
+  EXPECT_TRUE(next.published);
+}
+
 TEST(Policy, EvaluatesFeedforwardPlusFeedbackWithZeroOrderHold) {
   Policy p;
   p.times = {0.0, 0.1, 0.3};

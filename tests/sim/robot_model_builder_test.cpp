@@ -41,7 +41,7 @@ TEST(RobotModelBuilder, PlanningModelStructure) {
   EXPECT_EQ(p.robot.input(0).kind, model::InputKind::kWheel);
   EXPECT_EQ(p.robot.input(3).kind, model::InputKind::kJoint);
   EXPECT_DOUBLE_EQ(p.robot.input(3).limit, 20.0);
-  EXPECT_DOUBLE_EQ(p.robot.input(5).limit, 10.0);
+  EXPECT_DOUBLE_EQ(p.robot.input(5).limit, 15.0);  // elbow: holds a 2 kg payload
 }
 
 TEST(RobotModelBuilder, MassMatrixEqualsMujoco) {

@@ -38,6 +38,8 @@ class PendulumDynamics : public ocp::Dynamics {
  public:
   double mass = 1.0, length = 1.0, gravity = 9.81, damping = 0.1;
   bool inject_nan = false;  // makes every evaluation return NaN
+  // The next nan_evaluations evaluations return NaN (a transient fault), then normal ones.
+  mutable int nan_evaluations = 0;
   int nx() const override { return 2; }
   int nu() const override { return 1; }
   std::unique_ptr<ocp::DynamicsData> createData() const override {
@@ -49,6 +51,10 @@ class PendulumDynamics : public ocp::Dynamics {
     xdot[0] = x[1];
     xdot[1] = (mass * gravity * length * std::sin(x[0]) - damping * x[1] + u[0]) / ml2;
     if (inject_nan) xdot[1] = std::nan("");
+    if (nan_evaluations > 0) {
+      --nan_evaluations;
+      xdot[1] = std::nan("");
+    }
     return true;
   }
   bool linearize(ocp::DynamicsData& d, double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u,

@@ -1,8 +1,11 @@
 // Receding-horizon MPC over the SLQ solver (paper section II): every update takes the measured
 // (t, x) and the current references, warm-starts from the previous solution shifted in time,
 // runs `iterations_per_update` SLQ iterations (default 1, as the paper) and, when the solve
-// succeeded, publishes a new Policy. A failed update (non-finite values, no descent from a
-// cold start, regularization limit) publishes nothing: the last good policy stays in force.
+// succeeded, publishes a new Policy. A failed warm-started update (the shifted solution rolled
+// out from the new state diverged, or the regularization limit was hit) is retried at once from
+// a cold start (solver reset: Riccati gains around the measured state), because a diverged warm
+// start would fail again at every later update. When that fails too (or the input is
+// non-finite) nothing is published: the last good policy stays in force.
 // Model parameters that change between updates are set on the problem's dynamics before
 // update(); nothing is rebuilt. No allocation per update after the first one.
 #pragma once
@@ -14,7 +17,7 @@
 namespace aimpc::mpc {
 
 struct MpcSettings {
-  solver::TimeGrid grid = solver::TimeGrid::geometric(30, 1.5, 0.01);
+  solver::TimeGrid grid = solver::TimeGrid::geometric(40, 1.5, 0.01);
   solver::SlqSettings slq;
   int iterations_per_update = 1;
 };
@@ -22,6 +25,7 @@ struct MpcSettings {
 struct MpcUpdate {
   solver::SlqResult solve;
   bool published = false;
+  bool restarted = false;  // the warm start failed and this update solved from a cold start
 };
 
 class Mpc {
@@ -36,13 +40,14 @@ class Mpc {
   const MpcSettings& settings() const { return settings_; }
   long updates() const { return updates_; }
   long failures() const { return failures_; }
+  long restarts() const { return restarts_; }
 
  private:
   void publish();
   MpcSettings settings_;
   solver::SlqSolver solver_;
   Policy policy_;
-  long updates_ = 0, failures_ = 0;
+  long updates_ = 0, failures_ = 0, restarts_ = 0;
 };
 
 // Copies the solver's solution into a policy (same sizes: no allocation).
