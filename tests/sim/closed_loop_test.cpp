@@ -220,3 +220,28 @@ TEST(Door, LightDoorOpensWithMracTwiceAsWellAsPd) {
 
 }  // namespace
 }  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+
+// The lift (issue 6, CI version: sim profile): a 2 kg payload unknown to every controller is
+// grasped at task start and raised 0.3 m. The PD baseline ends with a sag at least 3 times
+// MRAC's final height error; MRAC tracks the height within 1 cm RMSE.
+TEST(Lift, MracHoldsTheUnknownPayloadWherePdSags) {
+  const auto lift = [](const std::string& controller) {
+    RunOptions o = options("lift", "sim");
+    const config::YamlDocument doc = config::loadYamlFile(config::controllerPath(controller));
+    o.controller = config::readController(doc.root(), 0.001);
+    return run(o);
+  };
+  const RunSummary pd = lift("pd"), mrac = lift("mrac");
+  ASSERT_TRUE(pd.succeeded()) << pd.fault;
+  ASSERT_TRUE(mrac.succeeded()) << mrac.fault;
+  EXPECT_GT(pd.lift_final_error, 0.01);  // the payload pulls the grasp point below its reference
+  EXPECT_GT(std::abs(pd.lift_final_error), 3.0 * std::abs(mrac.lift_final_error));
+  EXPECT_LT(mrac.lift_rmse, 0.01);
+  EXPECT_GT(mrac.lift_rmse, 0.0);
+}
+
+}  // namespace
+}  // namespace aimpc::sim
