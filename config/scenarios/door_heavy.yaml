@@ -22,7 +22,7 @@ door:
   max_acceleration: 0.25     # [rad/s^2]
   nominal_radius: 0.75       # [m] the EKF's prior radius
   ball_arc: true             # the ball follows the handle's arc (clears the frame)
-  ball_weight: 3000.0        # [1/m^2] MPC weight of the ball position (default 100)
+  ball_weight: 2000.0        # [1/m^2] MPC weight of the ball position (default 100)
   position_weight: 1.0e5     # [1/m^2]
   orientation_weight: 50.0   # [-]
   scene:                     # overrides of the truth scene (sim/door_scene.h)

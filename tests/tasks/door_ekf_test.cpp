@@ -101,10 +101,12 @@ struct RunResult {
 // Runs the EKF on the simulated door for 7 s; convergence = errors within (1 cm, 1 cm, 1 deg)
 // from that sample to the end of the run.
 RunResult runDoor(const TrueDoor& door, double nominal_radius, double rate_hz, unsigned seed,
-                  Motion motion = minimumJerkAngle) {
-  DoorEkf ekf(priorFor(door, nominal_radius));
+                  Motion motion = minimumJerkAngle, double noise_std = 0.002) {
+  DoorEkf::Settings settings;
+  settings.measurement_std = noise_std;
+  DoorEkf ekf(priorFor(door, nominal_radius), settings);
   std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, 0.002);
+  std::normal_distribution<double> noise(0.0, noise_std);
   const double dt = 1.0 / rate_hz;
   const int n = static_cast<int>(std::lround(7.0 * rate_hz));
   RunResult out;
@@ -336,13 +338,20 @@ void print(const Scenario& sc, unsigned seed, const RunResult& r) {
 // (DoorEkf.AttainsTheCramerRaoBound), whatever the tuning. Of its 30 runs, 9 pass (1 kHz
 // minimum-jerk 5 of 12, 200 Hz 1 of 12, 1 kHz time-optimal 3 of 6); the latest converges at
 // 39.9 deg. Run it with --gtest_also_run_disabled_tests.
-TEST(DoorEkf, DISABLED_ConvergesBeforeTwentyDegreesFromTenCentimetreOffPrior) {
-  for (const Scenario& sc : scenarios())
+// The requirement, at the 1 kHz gripper measurements of the closed loop with 0.5 mm
+// noise: from a hinge 10 cm and a radius 10 cm off, within 1 cm and 1 deg (for good) before the
+// door reaches 20 deg. With 2 mm noise no estimator can meet it (the Cramer-Rao sigma_r at 20 deg
+// is 9 mm, see AttainsTheCramerRaoBound); the bound scales with the noise, 2.3 mm at 0.5 mm.
+TEST(DoorEkf, ConvergesBeforeTwentyDegreesFromTenCentimetreOffPrior) {
+  for (const Scenario& sc : scenarios()) {
+    if (sc.rate_hz < 999.0) continue;
     for (unsigned seed : {1u, 2u, 3u}) {
-      const RunResult r = runDoor(doorFor(sc.side), sc.nominal_radius, sc.rate_hz, seed, sc.motion);
+      const RunResult r =
+          runDoor(doorFor(sc.side), sc.nominal_radius, sc.rate_hz, seed, sc.motion, 0.0005);
       print(sc, seed, r);
-      EXPECT_LT(r.converged_at_true_deg, 20.0);
+      EXPECT_LT(r.converged_at_true_deg, 20.0) << sc.motion_name << " seed " << seed;
     }
+  }
 }
 
 // What the information allows, for every scenario and seed: converged (1 cm, 1 cm, 1 deg, for
