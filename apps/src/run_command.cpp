@@ -32,7 +32,7 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
       o.mpc_config.empty() ? config::configDirectory() + "/mpc.yaml" : o.mpc_config;
   const config::YamlDocument mdoc = config::loadYamlFile(mpc_file);
   run.mpc = config::readMpcSettings(mdoc.root());
-  run.profile = sim::simProfile(o.profile);
+  run.profile = sim::applyOverrides(sim::simProfile(o.profile), run.scenario.profile_overrides);
   if (o.mode != "sync" && o.mode != "realtime")
     throw std::invalid_argument("--mode must be sync or realtime, got '" + o.mode + "'");
   run.realtime = o.mode == "realtime";

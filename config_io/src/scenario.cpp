@@ -1,5 +1,7 @@
 #include "aimpc/config/scenario.h"
 
+#include <cmath>
+
 #include "aimpc/config/mpc_settings.h"
 
 namespace aimpc::config {
@@ -111,6 +113,29 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.guide_mass = in.numberOr("guide_mass", 0.0, inRange(0.0, 1000.0));
     s.guide_stiffness = in.numberOr("guide_stiffness", 0.0, inRange(0.0, 1e5));
     s.guide_damping = in.numberOr("guide_damping", 0.0, inRange(0.0, 1e4));
+  }
+  if (node.has("profile")) {
+    const YamlNode pr = node.child("profile");
+    sim::SimProfileOverrides& p = s.profile_overrides;
+    const auto opt = [&](const char* key, std::optional<double>& out, const Range& r) {
+      if (pr.has(key)) out = pr.number(key, r);
+    };
+    opt("base_mass_scale", p.base_mass_scale, inRange(0.5, 2.0));
+    if (pr.has("base_com_offset"))
+      p.base_com_offset = vec3(pr, "base_com_offset", inRange(-0.1, 0.1));
+    opt("encoder_noise", p.encoder_noise, inRange(0.0, 0.1));
+    opt("encoder_rate_noise", p.encoder_rate_noise, inRange(0.0, 1.0));
+    opt("imu_angle_noise", p.imu_angle_noise, inRange(0.0, 0.1));
+    opt("imu_rate_noise", p.imu_rate_noise, inRange(0.0, 1.0));
+    opt("odometry_position_noise", p.odometry_position_noise, inRange(0.0, 0.1));
+    opt("odometry_velocity_noise", p.odometry_velocity_noise, inRange(0.0, 1.0));
+    opt("torque_noise", p.torque_noise, inRange(0.0, 5.0));
+    opt("torque_bias", p.torque_bias, inRange(0.0, 5.0));
+    if (pr.has("actuation_latency_ticks")) {
+      const double ticks = pr.number("actuation_latency_ticks", inRange(0.0, 100.0));
+      if (ticks != std::floor(ticks)) pr.fail("actuation_latency_ticks", "must be an integer");
+      p.actuation_latency_ticks = static_cast<int>(ticks);
+    }
   }
   if (node.has("disturbance")) {
     const YamlNode dist = node.child("disturbance");

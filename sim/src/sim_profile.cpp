@@ -24,4 +24,27 @@ SimProfile simProfile(const std::string& name) {
   return p;
 }
 
+SimProfile applyOverrides(SimProfile p, const SimProfileOverrides& o) {
+  bool any = false;
+  const auto set = [&any](auto& field, const auto& value) {
+    if (value) {
+      field = *value;
+      any = true;
+    }
+  };
+  set(p.base_mass_scale, o.base_mass_scale);
+  set(p.base_com_offset, o.base_com_offset);
+  set(p.encoder_noise, o.encoder_noise);
+  set(p.encoder_rate_noise, o.encoder_rate_noise);
+  set(p.imu_angle_noise, o.imu_angle_noise);
+  set(p.imu_rate_noise, o.imu_rate_noise);
+  set(p.odometry_position_noise, o.odometry_position_noise);
+  set(p.odometry_velocity_noise, o.odometry_velocity_noise);
+  set(p.torque_noise, o.torque_noise);
+  set(p.torque_bias, o.torque_bias);
+  set(p.actuation_latency_ticks, o.actuation_latency_ticks);
+  if (any) p.name += "+scenario";
+  return p;
+}
+
 }  // namespace aimpc::sim

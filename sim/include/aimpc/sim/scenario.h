@@ -7,6 +7,7 @@
 #include <string>
 
 #include "aimpc/sim/door_scene.h"
+#include "aimpc/sim/sim_profile.h"
 
 namespace aimpc::sim {
 
@@ -79,6 +80,8 @@ struct Scenario {
   double guide_mass = 0.0;       // [kg]
   double guide_stiffness = 0.0;  // [N/m]
   double guide_damping = 0.0;    // [N s/m]
+  // Changes to the selected profile's mismatch and noise (optional `profile:` section).
+  SimProfileOverrides profile_overrides;
   // A payload rigidly held at the grasp point in the truth model only [kg] (unknown to the MPC).
   double payload_mass = 0.0;
   // Momentum observer on the MEASURED torques for the end-effector force estimate [1/s].

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 namespace aimpc::sim {
@@ -28,7 +29,20 @@ struct SimProfile {
   int actuation_latency_ticks = 0;
 };
 
+// A scenario's changes to the selected profile (its `profile:` section): every set field
+// replaces the profile's value (same units as SimProfile); unset fields keep it.
+struct SimProfileOverrides {
+  std::optional<double> base_mass_scale;
+  std::optional<Eigen::Vector3d> base_com_offset;
+  std::optional<double> encoder_noise, encoder_rate_noise, imu_angle_noise, imu_rate_noise;
+  std::optional<double> odometry_position_noise, odometry_velocity_noise;
+  std::optional<double> torque_noise, torque_bias;
+  std::optional<int> actuation_latency_ticks;
+};
+
 // "sim" or "hardware"; throws std::invalid_argument naming the profile otherwise.
 SimProfile simProfile(const std::string& name);
+// The profile with the overrides applied (its name gains "+scenario" when any is set).
+SimProfile applyOverrides(SimProfile profile, const SimProfileOverrides& overrides);
 
 }  // namespace aimpc::sim
