@@ -3,7 +3,9 @@
 horizon: 1.5                 # [s] prediction horizon T
 grid:
   intervals: 40              # number of intervals N over the horizon (>= 2)
-  first_step: 0.01           # [s] first interval; later ones grow geometrically to fill T
+  first_step: 0.02           # [s] first interval; later ones grow geometrically to fill T
+  max_integration_step: 0.03 # [s] longest RK4 substep of an interval (0 = one step each); the
+                             # 93 ms tail steps diverge on a stiff identified environment
 iterations_per_update: 1     # SLQ iterations per MPC update (the paper: 1)
 solver:
   threads: 1                 # worker threads for the per-node linearization (1 = none)

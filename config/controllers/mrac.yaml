@@ -3,7 +3,7 @@
 controller: mrac
 mrac:
   lambda: 4.0                        # [1/s]
-  k_s: 70.0                         # [N s/m]
+  k_s: 70.0                          # [N s/m]
   k_pi_inv: [30.0, 1000.0, 300.0, 300.0]  # adaptation rates for [m, b, k, f_s]
   initial_estimate: [0.0, 0.0, 0.0, 0.0]  # [kg, N s/m, N/m, N]
   max_impedance: [50.0, 500.0, 5000.0]    # upper bounds of m, b, k [kg, N s/m, N/m]

@@ -22,6 +22,7 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
   if (first_step * intervals > horizon)
     grid.fail("first_step", "first_step * intervals exceeds the horizon");
   s.grid = solver::TimeGrid::geometric(intervals, horizon, first_step);
+  s.slq.max_integration_step = grid.number("max_integration_step", nonNegative());
   s.iterations_per_update = node.integer("iterations_per_update", 1, 1000);
   const YamlNode solver = node.child("solver");
   s.slq.threads = solver.integer("threads", 1, 64);

@@ -1,5 +1,7 @@
 #include "aimpc/solver/rk4.h"
 
+#include <cmath>
+
 namespace aimpc::solver {
 
 Rk4Workspace::Rk4Workspace(int nx, int nu)
@@ -15,7 +17,18 @@ Rk4Workspace::Rk4Workspace(int nx, int nu)
       dkx_prev(nx, nx),
       dku_prev(nx, nu),
       tmp_x(nx, nx),
-      tmp_u(nx, nu) {}
+      tmp_u(nx, nu),
+      x_sub(nx),
+      sub_a(nx, nx),
+      sub_b(nx, nu),
+      acc_x(nx, nx),
+      acc_u(nx, nu) {}
+
+int rk4Substeps(double h, double max_step) {
+  if (!(max_step > 0.0) || !(h > max_step)) return 1;
+  // 1e-9 relative slack: h an exact multiple of max_step must not get one substep more.
+  return static_cast<int>(std::ceil(h / max_step * (1.0 - 1e-9)));
+}
 
 bool rk4Step(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
              ocp::ConstVectorRef u, double h, Rk4Workspace& w, ocp::VectorRef x_next) {
@@ -59,6 +72,38 @@ bool rk4StepDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double 
   ad.diagonal().array() += 1.0;
   x_next = x + (h / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
   return x_next.allFinite() && ad.allFinite() && bd.allFinite();
+}
+
+bool rk4Integrate(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
+                  ocp::ConstVectorRef u, double h, int substeps, Rk4Workspace& w,
+                  ocp::VectorRef x_next) {
+  if (substeps <= 1) return rk4Step(f, data, t, x, u, h, w, x_next);
+  const double hs = h / substeps;
+  w.x_sub = x;
+  for (int i = 0; i < substeps; ++i) {
+    if (!rk4Step(f, data, t + i * hs, w.x_sub, u, hs, w, x_next)) return false;
+    w.x_sub = x_next;
+  }
+  return true;
+}
+
+bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                             ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, int substeps,
+                             Rk4Workspace& w, ocp::VectorRef x_next, ocp::MatrixRef ad,
+                             ocp::MatrixRef bd) {
+  if (substeps <= 1) return rk4StepDerivatives(f, data, t, x, u, h, w, x_next, ad, bd);
+  const double hs = h / substeps;
+  if (!rk4StepDerivatives(f, data, t, x, u, hs, w, x_next, ad, bd)) return false;
+  for (int i = 1; i < substeps; ++i) {
+    w.x_sub = x_next;
+    if (!rk4StepDerivatives(f, data, t + i * hs, w.x_sub, u, hs, w, x_next, w.sub_a, w.sub_b))
+      return false;
+    w.acc_x.noalias() = w.sub_a * ad;
+    ad = w.acc_x;
+    w.acc_u.noalias() = w.sub_a * bd;
+    bd = w.acc_u + w.sub_b;
+  }
+  return ad.allFinite() && bd.allFinite();
 }
 
 }  // namespace aimpc::solver

@@ -96,6 +96,10 @@ SlqSolver::SlqSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid, S
     throw std::invalid_argument("SlqSolver: min_step must be in (0, 1]");
   if (!(settings_.step_factor > 0.0 && settings_.step_factor < 1.0))
     throw std::invalid_argument("SlqSolver: step_factor must be in (0, 1)");
+  if (!(settings_.max_integration_step >= 0.0) || !std::isfinite(settings_.max_integration_step))
+    throw std::invalid_argument("SlqSolver: max_integration_step must be finite and >= 0");
+  for (double h : grid_.steps)
+    substeps_.push_back(rk4Substeps(h, settings_.max_integration_step));
   for (int w = 0; w < pool_.threads(); ++w)
     workers_.push_back(std::make_unique<Worker>(problem));
   t_.assign(n_ + 1, 0.0);
@@ -171,8 +175,8 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
     if (alpha != 0.0) ut_[k] += alpha * l_[k];
     ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
-    if (!rk4Step(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k], grid_.steps[k], w.rk4,
-                 xt_[k + 1]))
+    if (!rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k], grid_.steps[k],
+                      substeps_[k], w.rk4, xt_[k + 1]))
       return kNaN;
   }
   cost += ocp::terminalCost(problem_, w.data, ref, t_[n_], xt_[n_]);
@@ -187,8 +191,9 @@ bool SlqSolver::linearize(const ocp::Reference& ref) {
   auto body = [&](int worker, int begin, int end) {
     Worker& w = *workers_[worker];
     for (int k = begin; k < end; ++k) {
-      const bool good = rk4StepDerivatives(*problem_.dynamics, *w.data.dynamics, t_[k], x_[k],
-                                           u_[k], grid_.steps[k], w.rk4, w.x_next, a_[k], b_[k]);
+      const bool good =
+          rk4IntegrateDerivatives(*problem_.dynamics, *w.data.dynamics, t_[k], x_[k], u_[k],
+                                  grid_.steps[k], substeps_[k], w.rk4, w.x_next, a_[k], b_[k]);
       ocp::runningQuadratic(problem_, w.data, ref, t_[k], x_[k], u_[k], grid_.steps[k], q_[k]);
       if (!good || !std::isfinite(q_[k].value) || !q_[k].dx.allFinite() || !q_[k].du.allFinite() ||
           !q_[k].dxx.allFinite() || !q_[k].duu.allFinite())

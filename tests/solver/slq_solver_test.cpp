@@ -224,5 +224,56 @@ TEST(TimeGrid, GeometricSumsToHorizonAndGrows) {
   EXPECT_THROW(TimeGrid::geometric(30, 0.2, 0.01), std::invalid_argument);
 }
 
+TEST(SlqSolver, SubstepsMakeTheRolloutFollowAStiffMode) {
+  // A fast mode driven by a slow oscillation: x1' = -65 x1 + x2 + u, (x2, x3) = (sin 2t, cos 2t).
+  // On the 90 ms tail intervals one RK4 step multiplies x1's deviation from the driven response
+  // by up to R(-5.9) = 29 (explicit RK4 is unstable there); with substeps of at most 30 ms the
+  // rollout follows the closed form x1 = (65 sin 2t - 2 cos 2t) / (65^2 + 4) + c exp(-65 t).
+  Eigen::MatrixXd a(3, 3), b(3, 1);
+  a << -65, 1, 0, 0, 0, 2, 0, -2, 0;
+  b << 1, 0, 0;
+  ocp::OptimalControlProblem p;
+  p.dynamics = std::make_shared<LinearDynamics>(a, b);
+  p.running.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+      "track", Eigen::Vector3d(1e-6, 0, 0), Eigen::VectorXd::Constant(1, 1e3)));
+  ocp::Reference ref(3, 1);
+  ref.setConstant(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1));
+  const TimeGrid grid = TimeGrid::geometric(40, 1.5, 0.01);
+  ASSERT_GT(grid.steps.back(), 0.09);
+  const Eigen::Vector3d x0(0.0, 0.0, 1.0);
+  const double d = 65.0 * 65.0 + 4.0, c = 2.0 / d;
+  double worst[2] = {0.0, 0.0};
+  for (int with_substeps = 0; with_substeps < 2; ++with_substeps) {
+    SlqSettings settings;
+    settings.max_integration_step = with_substeps ? 0.03 : 0.0;
+    SlqSolver solver(p, grid, settings);
+    const SlqResult r = solver.solve(0.0, x0, ref, 1);
+    ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
+    for (int k = 0; k <= solver.intervals(); ++k) {
+      const double t = solver.times()[k];
+      const double exact =
+          (65.0 * std::sin(2 * t) - 2.0 * std::cos(2 * t)) / d + c * std::exp(-65 * t);
+      worst[with_substeps] =
+          std::max(worst[with_substeps], std::abs(solver.states()[k][0] - exact));
+    }
+  }
+  std::cout << "largest x1 error: one step " << worst[0] << ", substeps " << worst[1] << "\n";
+  EXPECT_GT(worst[0], 0.1);  // 7 times the amplitude of x1 (0.015)
+  EXPECT_LT(worst[1], 1e-5);
+}
+
+TEST(SlqSolver, RejectsANegativeIntegrationStep) {
+  ocp::OptimalControlProblem p;
+  p.dynamics = std::make_shared<PendulumDynamics>();
+  SlqSettings settings;
+  settings.max_integration_step = -0.01;
+  try {
+    SlqSolver solver(p, TimeGrid::uniform(10, 1.0), settings);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "SlqSolver: max_integration_step must be finite and >= 0");
+  }
+}
+
 }  // namespace
 }  // namespace aimpc::solver

@@ -6,6 +6,13 @@
 //   x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4),
 //   dk2/dx = A2 (I + h/2 dk1/dx), dk2/du = A2 h/2 dk1/du + B2, ... (A_i, B_i at stage i).
 // h [s] > 0. Workspace preallocated for (nx, nu); no allocation per step.
+//
+// Composite RK4: an interval of length h integrated with n equal RK4 substeps of h / n, u held
+// over the whole interval; its Jacobians by the chain rule over the substeps,
+//   ad = Ad_n ... Ad_1,   bd = sum_i (Ad_n ... Ad_{i+1}) Bd_i.
+// Explicit RK4 is stable on a real mode lambda < 0 only for |lambda| h < 2.785; a long interval
+// of a stiff closed loop (an identified damping of 60-100 N s/m on a light end effector, high
+// Riccati gains) diverges to non-finite states, which the substeps avoid.
 #pragma once
 
 #include "aimpc/ocp/dynamics.h"
@@ -16,7 +23,14 @@ struct Rk4Workspace {
   Rk4Workspace(int nx, int nu);
   Eigen::VectorXd k1, k2, k3, k4, xs;
   Eigen::MatrixXd a, b, dkx, dku, dkx_prev, dku_prev, tmp_x, tmp_u;
+  // composite steps
+  Eigen::VectorXd x_sub;
+  Eigen::MatrixXd sub_a, sub_b, acc_x, acc_u;
 };
+
+// Substeps for an interval h [s] so that none is longer than max_step [s]: ceil(h / max_step),
+// at least 1; max_step <= 0 means no limit (1).
+int rk4Substeps(double h, double max_step);
 
 // x_next = x + h/6 (...). Returns false when f fails or the result is not finite.
 bool rk4Step(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
@@ -25,5 +39,15 @@ bool rk4Step(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::Con
 bool rk4StepDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
                         ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, Rk4Workspace& w,
                         ocp::VectorRef x_next, ocp::MatrixRef ad, ocp::MatrixRef bd);
+
+// Composite RK4 over [t, t + h] with `substeps` >= 1 substeps (substeps = 1: rk4Step).
+bool rk4Integrate(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
+                  ocp::ConstVectorRef u, double h, int substeps, Rk4Workspace& w,
+                  ocp::VectorRef x_next);
+// The same and its exact Jacobians (chain rule over the substeps).
+bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                             ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, int substeps,
+                             Rk4Workspace& w, ocp::VectorRef x_next, ocp::MatrixRef ad,
+                             ocp::MatrixRef bd);
 
 }  // namespace aimpc::solver

@@ -1,7 +1,8 @@
 // Sequential Linear Quadratic (SLQ) solver of the optimal control problem of paper eqs. 1-4
 // (Farshidian et al. 2017), in discrete time on a fixed grid over the horizon:
 //   1. roll the current policy u = u_k + K_k (x - x_k) out from the measured state with RK4
-//      (zero-order hold on u over each interval);
+//      (zero-order hold on u over each interval, split into substeps no longer than
+//      max_integration_step);
 //   2. linearize the RK4 step exactly (rk4.h) and quadratize the cost (Gauss-Newton), the
 //      running cost scaled by the interval length h_k (rectangle rule);
 //   3. Riccati backward pass with Levenberg-Marquardt regularization of Q_uu, giving the
@@ -48,6 +49,9 @@ struct SlqSettings {
   double max_regularization = 1e8;
   double regularization_factor = 10.0;
   int threads = 1;  // worker threads for linearization
+  // Longest RK4 substep [s] of the rollout and its linearization: an interval h_k is integrated
+  // with ceil(h_k / max_integration_step) substeps (rk4.h); 0 = one step per interval.
+  double max_integration_step = 0.0;
 };
 
 enum class SlqStatus {
@@ -119,6 +123,7 @@ class SlqSolver {
   bool has_solution_ = false;
   double mu_;
   std::vector<double> t_, offsets_;
+  std::vector<int> substeps_;  // RK4 substeps of each interval
   std::vector<Eigen::VectorXd> x_, u_, l_, xt_, ut_;
   std::vector<Eigen::MatrixXd> k_, a_, b_;
   std::vector<ocp::QuadraticApproximation> q_;
