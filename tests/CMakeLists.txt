@@ -1,13 +1,18 @@
 add_subdirectory(support)
 set(AIMPC_TEST_SUPPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# aimpc_add_test(NAME SOURCES... LIBS ...): one GoogleTest binary registered with CTest.
+# aimpc_add_test(NAME SOURCES... LIBS ... [PROPERTIES ...]): one GoogleTest binary registered
+# with CTest; PROPERTIES go to every test it holds (e.g. RUN_SERIAL TRUE).
 function(aimpc_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:aimpc_test_alloc>)
   target_include_directories(${name} PRIVATE ${AIMPC_TEST_SUPPORT_DIR})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(model)

@@ -162,4 +162,26 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
   return data.rhs.allFinite();
 }
 
+void packEnvironmentParameters(const EnvironmentParameters& e, VectorRef out) {
+  out.head<5>() << e.mass, e.damping, e.stiffness, e.static_force, e.equilibrium;
+  out.segment<3>(5) = e.direction;
+  out.segment<3>(8) = e.virtual_force;
+  out.segment<3>(11) << e.guide_mass, e.guide_stiffness, e.guide_damping;
+  out.segment<3>(14) = e.guide_anchor;
+}
+
+void unpackEnvironmentParameters(ConstVectorRef in, EnvironmentParameters& e) {
+  e.mass = in[0];
+  e.damping = in[1];
+  e.stiffness = in[2];
+  e.static_force = in[3];
+  e.equilibrium = in[4];
+  e.direction = in.segment<3>(5);
+  e.virtual_force = in.segment<3>(8);
+  e.guide_mass = in[11];
+  e.guide_stiffness = in[12];
+  e.guide_damping = in[13];
+  e.guide_anchor = in.segment<3>(14);
+}
+
 }  // namespace aimpc::model

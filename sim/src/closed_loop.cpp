@@ -276,8 +276,6 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   };
   if (sc.payload_mass > 0.0 && sc.task != TaskType::kLift) addPayload();
   if (sc.task == TaskType::kDoor) applyDoorParameters(truth.get(), sc.door_overrides);
-  if (o.controller && o.realtime)
-    throw std::invalid_argument("an interaction controller runs in the sync mode only (for now)");
   const MjDataPtr d = makeData(truth.get());
   const BallbotTruthState state(truth.get(), robot);
   for (int k = 0; k < nu; ++k)
@@ -370,12 +368,28 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   MeasurementModel sensors(robot, o.profile, o.seed);
   std::unique_ptr<mpc::Mpc> sync_mpc;
   std::unique_ptr<mpc::MpcThread> rt_mpc;
-  if (o.realtime)
-    rt_mpc = std::make_unique<mpc::MpcThread>(
-        problem, o.mpc, ref, sc.mpc_period, [setOffset](const Eigen::VectorXd& f) { setOffset(f); },
-        nv);
-  else
+  // Real-time mode: the offset force, and with an interaction controller a flag (task started),
+  // the observation time and the packed environment terms, go with each observation and are
+  // applied in the MPC thread before the update that uses them:
+  // [offset (nv), active, t, environment (model::kPackedEnvironmentSize)].
+  const int n_rt = nv + (env_dynamics ? 2 + model::kPackedEnvironmentSize : 0);
+  Eigen::VectorXd rt_params = Eigen::VectorXd::Zero(n_rt);
+  if (o.realtime) {
+    auto apply = [setOffset, env_dynamics, nv, period = sc.mpc_period,
+                  last_t = -1.0](const Eigen::VectorXd& p) mutable {
+      setOffset(p.head(nv));
+      if (!env_dynamics || p[nv] < 0.5) return;
+      model::EnvironmentParameters env = env_dynamics->parameters();
+      model::unpackEnvironmentParameters(p.tail(model::kPackedEnvironmentSize), env);
+      const double t = p[nv + 1];
+      // the rate limit over the time since the last applied set (updates can be skipped)
+      env_dynamics->setParameters(env, last_t >= 0.0 ? std::max(t - last_t, 0.0) : period);
+      last_t = t;
+    };
+    rt_mpc = std::make_unique<mpc::MpcThread>(problem, o.mpc, ref, sc.mpc_period, apply, n_rt);
+  } else {
     sync_mpc = std::make_unique<mpc::Mpc>(problem, o.mpc);
+  }
   mpc::Policy active, pending;
   double pending_from = -1.0;
 
@@ -577,7 +591,14 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       task.fill(t, settle, span, ref);
       if (o.realtime) {
         rt_mpc->setReference(ref);
-        rt_mpc->postObservation(t, xm, offset);
+        rt_params.head(nv) = offset;
+        if (env_dynamics) {
+          rt_params[nv] = task_started ? 1.0 : 0.0;
+          rt_params[nv + 1] = t;
+          model::packEnvironmentParameters(env_params,
+                                           rt_params.tail(model::kPackedEnvironmentSize));
+        }
+        rt_mpc->postObservation(t, xm, rt_params);
         if (step == 0) rt_mpc->waitForUpdates(1);
       } else {
         setOffset(offset);

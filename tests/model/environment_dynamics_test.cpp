@@ -3,6 +3,8 @@
 // derivatives equal central finite differences on random ballbot trees and environments.
 #include "aimpc/model/environment_dynamics.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "aimpc/model/actuation.h"
@@ -126,6 +128,40 @@ TEST(EnvironmentDynamics, RejectsNegativeMassAndNonUnitDirection) {
   c.env.direction.normalize();
   c.env.guide_damping = -1.0;
   EXPECT_FALSE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+}
+
+TEST(EnvironmentParameters, PackAndUnpackRoundTripEveryField) {
+  EnvironmentParameters e;
+  e.frame = 3;
+  e.mass = 1.5;
+  e.damping = 12.0;
+  e.stiffness = 300.0;
+  e.static_force = -4.0;
+  e.equilibrium = 0.25;
+  e.direction = Eigen::Vector3d(0.6, 0.0, 0.8);
+  e.virtual_force = Eigen::Vector3d(1, -2, 3);
+  e.guide_mass = 50;
+  e.guide_stiffness = 2000;
+  e.guide_damping = 400;
+  e.guide_anchor = Eigen::Vector3d(0.7, -0.1, 0.9);
+  Eigen::VectorXd packed = Eigen::VectorXd::Constant(kPackedEnvironmentSize, std::nan(""));
+  packEnvironmentParameters(e, packed);
+  ASSERT_TRUE(packed.allFinite());  // every slot written
+  EnvironmentParameters back;
+  back.frame = 7;
+  unpackEnvironmentParameters(packed, back);
+  EXPECT_EQ(back.frame, 7);
+  EXPECT_EQ(back.mass, e.mass);
+  EXPECT_EQ(back.damping, e.damping);
+  EXPECT_EQ(back.stiffness, e.stiffness);
+  EXPECT_EQ(back.static_force, e.static_force);
+  EXPECT_EQ(back.equilibrium, e.equilibrium);
+  EXPECT_EQ(back.direction, e.direction);
+  EXPECT_EQ(back.virtual_force, e.virtual_force);
+  EXPECT_EQ(back.guide_mass, e.guide_mass);
+  EXPECT_EQ(back.guide_stiffness, e.guide_stiffness);
+  EXPECT_EQ(back.guide_damping, e.guide_damping);
+  EXPECT_EQ(back.guide_anchor, e.guide_anchor);
 }
 
 }  // namespace

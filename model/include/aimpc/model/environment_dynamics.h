@@ -44,6 +44,13 @@ struct EnvironmentParameters {
   Eigen::Vector3d guide_anchor = Eigen::Vector3d::Zero();   // p_g [m], world
 };
 
+// EnvironmentParameters as a flat vector (to hand it to another thread, e.g. mpc::MpcThread):
+// [m, b, k, f_s, x0, v (3), f_ee (3), m_g, k_g, d_g, p_g (3)]; the frame index is not packed.
+constexpr int kPackedEnvironmentSize = 17;
+void packEnvironmentParameters(const EnvironmentParameters& env, VectorRef out);
+// Reads what pack wrote into `env` (its frame is kept); in.size() must be kPackedEnvironmentSize.
+void unpackEnvironmentParameters(ConstVectorRef in, EnvironmentParameters& env);
+
 // Forward dynamics into data.qdd; data.env_lambda receives the interaction force lambda [N].
 // Returns false when Mt is not positive definite or a parameter is invalid.
 bool environmentForwardDynamics(const RobotModel& model, RobotData& data,

@@ -15,6 +15,7 @@ namespace aimpc::model {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using ConstVectorRef = Eigen::Ref<const Eigen::VectorXd>;
+using VectorRef = Eigen::Ref<Eigen::VectorXd>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 // [a]x: skew-symmetric cross-product matrix, skew(a) b = a x b.

@@ -32,7 +32,8 @@ struct RunOptions {
   std::string truth_model;     // empty = models/truth/ballbot.xml
   std::string planning_model;  // empty = models/planning/ballbot.xml
   // Interaction controller (PD, MIAC or MRAC) feeding the MPC's environment model every tick;
-  // null = none (the MPC then plans with the robot alone). Synchronous mode only for now.
+  // null = none (the MPC then plans with the robot alone). Both modes: in real time the terms
+  // travel with each observation to the MPC thread.
   std::shared_ptr<interaction::InteractionController> controller;
 };
 
