@@ -6,6 +6,7 @@ add_library(aimpc_sim
   src/sim_profile.cpp
   src/measurement_model.cpp
   src/closed_loop.cpp
+  src/task_reference.cpp
   src/door_scene.cpp)
 target_include_directories(aimpc_sim PUBLIC include)
 target_link_libraries(aimpc_sim PUBLIC aimpc::tasks aimpc::interaction aimpc::mpc aimpc::model mujoco::mujoco fmt::fmt)

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <optional>
 #include <thread>
 
 #include "aimpc/interaction/augmented_jacobian_force.h"
@@ -24,8 +23,8 @@
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/robot_model_builder.h"
 #include "aimpc/sim/statistics.h"
+#include "aimpc/sim/task_reference.h"
 #include "aimpc/tasks/door_task.h"
-#include "aimpc/tasks/time_optimal_profile.h"
 
 namespace aimpc::sim {
 
@@ -50,168 +49,6 @@ const char* toString(TaskType t) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Quintic rest-to-rest blend s(tau), tau in [0, 1], and its derivative ds/dtau.
-void quintic(double tau, double& s, double& ds) {
-  tau = std::clamp(tau, 0.0, 1.0);
-  s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
-  ds = 30 * tau * tau * (1 - 2 * tau + tau * tau);
-}
-
-// Rest-to-rest time-optimal profile over `distance` with |v| <= vmax, |a| <= amax
-// (bang-coast-bang, triangular when the distance is short): s(t) in [0, distance].
-double timeOptimalRestToRest(double t, double distance, double vmax, double amax) {
-  double ta = vmax / amax, tc = (distance - vmax * ta) / vmax;
-  if (tc < 0) {
-    ta = std::sqrt(distance / amax);
-    tc = 0;
-    vmax = amax * ta;
-  }
-  const double total = 2 * ta + tc;
-  if (t <= 0) return 0.0;
-  if (t >= total) return distance;
-  if (t < ta) return 0.5 * amax * t * t;
-  if (t < ta + tc) return 0.5 * amax * ta * ta + vmax * (t - ta);
-  const double td = total - t;
-  return distance - 0.5 * amax * td * td;
-}
-
-// The task's reference at absolute time t: state x_ref (size nx) and grasp-point position.
-class TaskReference {
- public:
-  TaskReference(const Scenario& s, const model::RobotModel& m, const Eigen::VectorXd& x0,
-                const Eigen::Vector3d& ee0, const Eigen::Vector4d& ee_quat0,
-                const tasks::DoorTask* door)
-      : s_(s), m_(m), x0_(x0), ee0_(ee0), quat0_(ee_quat0), door_(door) {
-    if (s.task == TaskType::kLift)
-      lift_ = tasks::TimeOptimalProfile::plan(0.0, 0.0, s.lift_height, s.lift_max_velocity,
-                                              s.lift_max_acceleration);
-  }
-  // The lift's height offset [m] and its rate and acceleration at task time t.
-  void lift(double t, double& h, double& hd, double& hdd) const {
-    h = hd = hdd = 0.0;
-    if (lift_) lift_->sample(t - s_.lift_start, h, hd, hdd);
-  }
-  // Door-angle reference at absolute task time t (>= now, along the current plan).
-  void doorAngle(double t, double& th, double& thd, double& thdd) const {
-    door_->angleAhead(std::max(0.0, t - now_), th, thd, thdd);
-  }
-  void setNow(double task_time) { now_ = task_time; }
-
-  void state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
-    x = x0_;
-    const auto& w = m_.omniwheels();
-    x[w.dof_pitch] = 0.0;
-    x[w.dof_roll] = 0.0;
-    if (s_.task == TaskType::kPush) {  // the ball follows the grasp point's displacement
-      const double h = 1e-3;
-      const double a = timeOptimalRestToRest(t, s_.push_distance, s_.push_max_velocity,
-                                             s_.push_max_acceleration);
-      const double rate = (timeOptimalRestToRest(t + h, s_.push_distance, s_.push_max_velocity,
-                                                 s_.push_max_acceleration) -
-                           timeOptimalRestToRest(t - h, s_.push_distance, s_.push_max_velocity,
-                                                 s_.push_max_acceleration)) /
-                          (2 * h);
-      x[w.dof_x] += a * s_.interaction_direction.x();
-      x[w.dof_y] += a * s_.interaction_direction.y();
-      x[m_.nv() + w.dof_x] = rate * s_.interaction_direction.x();
-      x[m_.nv() + w.dof_y] = rate * s_.interaction_direction.y();
-    }
-    if (s_.task == TaskType::kDoor && door_->started() && t >= 0.0) {
-      double th, thd, thdd;
-      doorAngle(t, th, thd, thdd);
-      const Eigen::Vector2d b = door_->ballPosition(th), bv = door_->ballVelocity(th, thd);
-      x[w.dof_x] = b.x();
-      x[w.dof_y] = b.y();
-      x[m_.nv() + w.dof_x] = bv.x();
-      x[m_.nv() + w.dof_y] = bv.y();
-    }
-    if (s_.task == TaskType::kDrive) {
-      double a, da;
-      quintic(t / s_.move_time, a, da);
-      x[w.dof_x] = x0_[w.dof_x] + a * (s_.goal.x() - x0_[w.dof_x]);
-      x[w.dof_y] = x0_[w.dof_y] + a * (s_.goal.y() - x0_[w.dof_y]);
-      const double rate = t >= 0 && t <= s_.move_time ? da / s_.move_time : 0.0;
-      x[m_.nv() + w.dof_x] = rate * (s_.goal.x() - x0_[w.dof_x]);
-      x[m_.nv() + w.dof_y] = rate * (s_.goal.y() - x0_[w.dof_y]);
-    }
-  }
-  Eigen::Vector3d eePosition(double t) const {
-    if (s_.task == TaskType::kDoor) {
-      if (!door_->started() || t < 0.0) return ee0_;
-      double th, thd, thdd;
-      doorAngle(t, th, thd, thdd);
-      return door_->gripperPosition(th);
-    }
-    if (s_.task == TaskType::kLift) {
-      double h, hd, hdd;
-      lift(t, h, hd, hdd);
-      return ee0_ + Eigen::Vector3d(0.0, 0.0, h);
-    }
-    if (s_.task == TaskType::kPush)
-      return ee0_ + timeOptimalRestToRest(t, s_.push_distance, s_.push_max_velocity,
-                                          s_.push_max_acceleration) *
-                        s_.interaction_direction;
-    if (s_.task != TaskType::kReach) return ee0_;
-    const double half = 0.5 * s_.reach_period, tr = t - s_.reach_start;
-    double a = 0.0, da;
-    if (tr > 0 && tr < half)
-      quintic(tr / half, a, da);
-    else if (tr >= half && tr < 2 * half) {
-      quintic((tr - half) / half, a, da);
-      a = 1.0 - a;
-    }
-    return ee0_ + a * s_.reach_offset;
-  }
-  const Eigen::Vector4d& eeQuaternion() const { return quat0_; }
-  // The grasp-point reference starts from where the measured grasp point is when the task
-  // starts (after the settle phase), not from where it was planned to be at t = 0.
-  void rebaseEndEffector(const Eigen::Vector3d& ee) { ee0_ = ee; }
-  // The push moves the ball from where it is when the task starts.
-  void rebaseBall(const Eigen::Vector2d& ball) {
-    const auto& w = m_.omniwheels();
-    x0_[w.dof_x] = ball.x();
-    x0_[w.dof_y] = ball.y();
-  }
-  bool reaching(double t) const {
-    if (s_.task == TaskType::kPush || s_.task == TaskType::kDoor || s_.task == TaskType::kLift)
-      return t >= 0.0;  // the whole task
-    return s_.task == TaskType::kReach && t >= s_.reach_start &&
-           t <= s_.reach_start + s_.reach_period;
-  }
-
-  // Knots every 0.05 s over absolute [t, t + span] into ref; the task clock is t - offset.
-  void fill(double t, double offset, double span, ocp::Reference& ref) {
-    const int n = static_cast<int>(std::ceil(span / 0.05)) + 1;
-    times_.resize(n);
-    states_.resize(n, x0_);
-    inputs_.resize(n, Eigen::VectorXd::Zero(m_.nu()));
-    positions_.resize(n);
-    quats_.resize(n);
-    for (int i = 0; i < n; ++i) {
-      times_[i] = t + 0.05 * i;
-      state(times_[i] - offset, states_[i]);
-      positions_[i] = eePosition(times_[i] - offset);
-      quats_[i] = quat0_;
-    }
-    ref.setStateInput(times_, states_, inputs_);
-    ref.setPose(times_, positions_, quats_);
-  }
-
- private:
-  const Scenario& s_;
-  const model::RobotModel& m_;
-  Eigen::VectorXd x0_;
-  Eigen::Vector3d ee0_;
-  Eigen::Vector4d quat0_;
-  const tasks::DoorTask* door_;
-  std::optional<tasks::TimeOptimalProfile> lift_;
-  double now_ = 0.0;
-  std::vector<double> times_;
-  std::vector<Eigen::VectorXd> states_, inputs_;
-  std::vector<Eigen::Vector3d> positions_;
-  std::vector<Eigen::Vector4d> quats_;
-};
 
 // Force the robot applies through the active equality `eq` (a connect: its three constraint
 // rows are world x, y, z on body1, the gripper) [N, world]; zero when inactive or absent.

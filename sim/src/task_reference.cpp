@@ -1,0 +1,140 @@
+#include "aimpc/sim/task_reference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aimpc::sim {
+namespace {
+
+// Quintic rest-to-rest blend s(tau), tau in [0, 1], and its derivative ds/dtau.
+void quintic(double tau, double& s, double& ds) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+  ds = 30 * tau * tau * (1 - 2 * tau + tau * tau);
+}
+
+// Position and rate of a rest-to-rest profile at time t (0 before it starts, or none).
+void sampleProfile(const std::optional<tasks::TimeOptimalProfile>& p, double t, double& s,
+                   double& sd) {
+  double sdd;
+  s = sd = 0.0;
+  if (p && t > 0.0) p->sample(t, s, sd, sdd);
+}
+
+}  // namespace
+
+TaskReference::TaskReference(const Scenario& s, const model::RobotModel& m,
+                             const Eigen::VectorXd& x0, const Eigen::Vector3d& ee0,
+                             const Eigen::Vector4d& ee_quat0, const tasks::DoorTask* door)
+    : s_(s), m_(m), x0_(x0), ee0_(ee0), quat0_(ee_quat0), door_(door) {
+  if (s.task == TaskType::kLift)
+    lift_ = tasks::TimeOptimalProfile::plan(0.0, 0.0, s.lift_height, s.lift_max_velocity,
+                                            s.lift_max_acceleration);
+  if (s.task == TaskType::kPush)
+    push_ = tasks::TimeOptimalProfile::plan(0.0, 0.0, s.push_distance, s.push_max_velocity,
+                                            s.push_max_acceleration);
+}
+
+void TaskReference::lift(double t, double& h, double& hd, double& hdd) const {
+  h = hd = hdd = 0.0;
+  if (lift_) lift_->sample(t - s_.lift_start, h, hd, hdd);
+}
+
+void TaskReference::doorAngle(double t, double& th, double& thd, double& thdd) const {
+  door_->angleAhead(std::max(0.0, t - now_), th, thd, thdd);
+}
+
+void TaskReference::state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
+  x = x0_;
+  const auto& w = m_.omniwheels();
+  const int nv = m_.nv();
+  x[w.dof_pitch] = 0.0;
+  x[w.dof_roll] = 0.0;
+  if (s_.task == TaskType::kPush) {  // the ball follows the grasp point's displacement
+    double a, rate;
+    sampleProfile(push_, t, a, rate);
+    x[w.dof_x] += a * s_.interaction_direction.x();
+    x[w.dof_y] += a * s_.interaction_direction.y();
+    x[nv + w.dof_x] = rate * s_.interaction_direction.x();
+    x[nv + w.dof_y] = rate * s_.interaction_direction.y();
+  }
+  if (s_.task == TaskType::kDoor && door_->started() && t >= 0.0) {
+    double th, thd, thdd;
+    doorAngle(t, th, thd, thdd);
+    const Eigen::Vector2d b = door_->ballPosition(th), bv = door_->ballVelocity(th, thd);
+    x[w.dof_x] = b.x();
+    x[w.dof_y] = b.y();
+    x[nv + w.dof_x] = bv.x();
+    x[nv + w.dof_y] = bv.y();
+  }
+  if (s_.task == TaskType::kDrive) {
+    double a, da;
+    quintic(t / s_.move_time, a, da);
+    x[w.dof_x] = x0_[w.dof_x] + a * (s_.goal.x() - x0_[w.dof_x]);
+    x[w.dof_y] = x0_[w.dof_y] + a * (s_.goal.y() - x0_[w.dof_y]);
+    const double rate = t >= 0 && t <= s_.move_time ? da / s_.move_time : 0.0;
+    x[nv + w.dof_x] = rate * (s_.goal.x() - x0_[w.dof_x]);
+    x[nv + w.dof_y] = rate * (s_.goal.y() - x0_[w.dof_y]);
+  }
+}
+
+Eigen::Vector3d TaskReference::eePosition(double t) const {
+  if (s_.task == TaskType::kDoor) {
+    if (!door_->started() || t < 0.0) return ee0_;
+    double th, thd, thdd;
+    doorAngle(t, th, thd, thdd);
+    return door_->gripperPosition(th);
+  }
+  if (s_.task == TaskType::kLift) {
+    double h, hd, hdd;
+    lift(t, h, hd, hdd);
+    return ee0_ + Eigen::Vector3d(0.0, 0.0, h);
+  }
+  if (s_.task == TaskType::kPush) {
+    double a, rate;
+    sampleProfile(push_, t, a, rate);
+    return ee0_ + a * s_.interaction_direction;
+  }
+  if (s_.task != TaskType::kReach) return ee0_;
+  const double half = 0.5 * s_.reach_period, tr = t - s_.reach_start;
+  double a = 0.0, da;
+  if (tr > 0 && tr < half) {
+    quintic(tr / half, a, da);
+  } else if (tr >= half && tr < 2 * half) {
+    quintic((tr - half) / half, a, da);
+    a = 1.0 - a;
+  }
+  return ee0_ + a * s_.reach_offset;
+}
+
+void TaskReference::rebaseBall(const Eigen::Vector2d& ball) {
+  const auto& w = m_.omniwheels();
+  x0_[w.dof_x] = ball.x();
+  x0_[w.dof_y] = ball.y();
+}
+
+bool TaskReference::reaching(double t) const {
+  if (s_.task == TaskType::kPush || s_.task == TaskType::kDoor || s_.task == TaskType::kLift)
+    return t >= 0.0;  // the whole task
+  return s_.task == TaskType::kReach && t >= s_.reach_start &&
+         t <= s_.reach_start + s_.reach_period;
+}
+
+void TaskReference::fill(double t, double offset, double span, ocp::Reference& ref) {
+  const int n = static_cast<int>(std::ceil(span / 0.05)) + 1;
+  times_.resize(n);
+  states_.resize(n, x0_);
+  inputs_.resize(n, Eigen::VectorXd::Zero(m_.nu()));
+  positions_.resize(n);
+  quats_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    times_[i] = t + 0.05 * i;
+    state(times_[i] - offset, states_[i]);
+    positions_[i] = eePosition(times_[i] - offset);
+    quats_[i] = quat0_;
+  }
+  ref.setStateInput(times_, states_, inputs_);
+  ref.setPose(times_, positions_, quats_);
+}
+
+}  // namespace aimpc::sim
