@@ -180,7 +180,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
     env_params = env_dynamics->parameters();
     o.controller->reset();
   }
-  const auto setOffset = [&](const Eigen::VectorXd& f) {
+  const auto setOffset = [&](const Eigen::Ref<const Eigen::VectorXd>& f) {
     if (env_dynamics)
       env_dynamics->setExternalForce(f);
     else

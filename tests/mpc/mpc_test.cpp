@@ -174,6 +174,47 @@ TEST(MpcThread, SolvesInTheBackgroundAndPublishes) {
   EXPECT_LT(u[0], 0.0);  // pushes the pendulum back towards upright (theta = 0)
 }
 
+// Parameters posted with observations reach the model in the MPC thread before the update that
+// uses them, and the round trip (post, set, solve, publish) allocates nothing after warm-up.
+TEST(MpcThread, PostedParametersReachTheModelWithoutAllocation) {
+  PendulumSetup p;
+  MpcSettings s;
+  s.grid = solver::TimeGrid::uniform(30, 1.5);
+  std::vector<double> seen;
+  seen.reserve(64);
+  auto setter = [&p, &seen](const Eigen::VectorXd& params) {
+    p.dyn->damping = params[0];
+    seen.push_back(params[1]);
+  };
+  MpcThread runner(p.problem, s, p.ref, 0.005, setter, 2);
+  const Eigen::Vector2d x(0.3, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    runner.postObservation(0.005 * i, x, Eigen::Vector2d(0.1, i));
+    runner.waitForUpdates(i + 1);
+  }
+  testing::AllocationScope scope;
+  for (int i = 3; i < 13; ++i) {
+    runner.postObservation(0.005 * i, x, Eigen::Vector2d(0.5, i));
+    runner.waitForUpdates(i + 1);
+    runner.setReference(p.ref);
+  }
+  EXPECT_EQ(scope.count(), 0u);
+  EXPECT_EQ(p.dyn->damping, 0.5);
+  ASSERT_EQ(seen.size(), 13u);  // one set per observation, in order
+  for (int i = 0; i < 13; ++i)
+    EXPECT_EQ(seen[i], i);
+  EXPECT_EQ(runner.failures(), 0);
+}
+
+// The grid of config/mpc.yaml: 40 intervals from 20 ms, RK4 substeps of at most 30 ms (the
+// composite steps must not allocate either).
+MpcSettings shippedGrid() {
+  MpcSettings s;
+  s.grid = solver::TimeGrid::geometric(40, 1.5, 0.02);
+  s.slq.max_integration_step = 0.03;
+  return s;
+}
+
 TEST(Mpc, BallbotUpdateAllocatesNothingAfterWarmUp) {
   testing::PlanningModel pm;
   const auto problem = ocp::makeRobotProblem(pm.robot, ocp::defaultRobotProblemSettings(pm.robot));
@@ -182,7 +223,7 @@ TEST(Mpc, BallbotUpdateAllocatesNothingAfterWarmUp) {
   x[pm.robot.dofIndex("shoulder_pitch")] = 0.3;
   ref.setConstant(x, Eigen::VectorXd::Zero(pm.robot.nu()));
   for (int threads : {1, 2}) {
-    MpcSettings s;
+    MpcSettings s = shippedGrid();
     s.slq.threads = threads;
     Mpc mpc(problem, s);
     Eigen::VectorXd u(pm.robot.nu());
@@ -217,7 +258,7 @@ TEST(Mpc, BallbotEnvironmentUpdateAllocatesNothingAfterWarmUp) {
   e.guide_stiffness = 2000.0;
   e.guide_damping = 400.0;
   e.guide_anchor = Eigen::Vector3d(0.4, 0.0, 1.16);
-  Mpc mpc(problem, MpcSettings{});
+  Mpc mpc(problem, shippedGrid());
   for (int i = 0; i < 3; ++i) {
     env->setParameters(e, 0.005);
     mpc.update(0.005 * i, x, ref);
