@@ -9,6 +9,7 @@
 
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/mpc/mpc.h"
+#include "aimpc/ocp/robot_environment_dynamics.h"
 #include "aimpc/ocp/robot_problem.h"
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/robot_model_builder.h"
@@ -28,7 +29,20 @@ struct RunStats {
 
 RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, mpc::MpcSettings settings,
              int threads) {
-  const auto problem = ocp::makeRobotProblem(robot, ocp::defaultRobotProblemSettings(robot));
+  auto problem = ocp::makeRobotProblem(robot, ocp::defaultRobotProblemSettings(robot));
+  if (o.problem == "ballbot-environment") {
+    auto env = std::make_shared<ocp::RobotEnvironmentDynamics>(robot, "grasp");
+    // The push's cart as MIAC identifies it, along world x at the grasp point; no guide (one
+    // anchored at a fixed point would fight the circle). dt 1e9: no rate limit.
+    model::EnvironmentParameters e = env->parameters();
+    e.mass = 2.0;
+    e.damping = 13.0;
+    e.static_force = -2.0;
+    e.direction = Eigen::Vector3d::UnitX();
+    if (env->setParameters(e, 1e9).rejected)
+      throw std::logic_error("bench environment parameters rejected");
+    problem.dynamics = env;
+  }
   settings.slq.threads = threads;
   mpc::Mpc mpc(problem, settings);
   const int nv = robot.nv(), nx = robot.nx(), nu = robot.nu();
@@ -105,13 +119,14 @@ std::string statsJson(const RunStats& s) {
 
 std::string benchMpc(const BenchMpcOptions& o) {
   std::string file;
-  if (o.problem == "ballbot-manipulator")
+  if (o.problem == "ballbot-manipulator" || o.problem == "ballbot-environment")
     file = sim::planningModelPath();
   else if (o.problem == "ballbot-base")
     file = sim::modelsDirectory() + "/planning/ballbot_base.xml";
   else
-    throw std::invalid_argument("--problem must be ballbot-manipulator or ballbot-base, got '" +
-                                o.problem + "'");
+    throw std::invalid_argument(
+        "--problem must be ballbot-manipulator, ballbot-environment or ballbot-base, got '" +
+        o.problem + "'");
   const sim::MjModelPtr m = sim::loadModel(file);
   const model::RobotModel robot = sim::buildRobotModel(
       m.get(),

@@ -2,6 +2,9 @@
 // arm-less ballbot (`--problem ballbot-base`, 10 states, 3 wheels, Q = 10 diag(10, 10, 40, 0,
 // 0, 4, 4, 4, 2, 2), R = 2 I) in closed loop with the planning model as the plant (RK4, 1 ms),
 // an MPC update every 5 ms along a moving reference (the base on a 0.5 m circle in 8 s).
+// `--problem ballbot-environment` is the manipulator with the robot-environment model of eq. 8
+// (ocp/robot_environment_dynamics.h) in MPC and plant: a load of 2 kg, 13 N s/m and -2 N along
+// world x at the grasp point, as MIAC identifies the push's cart.
 // Per-update wall time p50/p99/max and the split (rollout, linearization, backward pass, line
 // search), with 1 and 2 threads, printed as one JSON object.
 #pragma once
@@ -11,7 +14,7 @@
 namespace aimpc::apps {
 
 struct BenchMpcOptions {
-  std::string problem = "ballbot-manipulator";  // or "ballbot-base"
+  std::string problem = "ballbot-manipulator";  // or "ballbot-environment", "ballbot-base"
   int updates = 600;
   std::string config;  // MPC settings YAML; empty = config/mpc.yaml (threads set to 1 and 2)
 };

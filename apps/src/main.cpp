@@ -2,7 +2,7 @@
 //   aimpc bench dynamics [--states N] [--repeats N] [--seed N] [--model FILE]
 //   aimpc run --scenario NAME|FILE [--profile sim|hardware] [--mode sync|realtime] [--seed N]
 //             [--duration S] [--mpc-config FILE] --out DIR
-//   aimpc bench mpc [--problem ballbot-manipulator|ballbot-base] [--updates N] ...
+//   aimpc bench mpc [--problem ballbot-manipulator|ballbot-environment|ballbot-base] ...
 // Exit codes: 0 success, 1 task failure, 2 bad input.
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -34,8 +34,10 @@ int main(int argc, char** argv) {
   aimpc::apps::BenchMpcOptions mpc;
   auto* bench_mpc = bench->add_subcommand(
       "mpc", "MPC update time on the ballbot in closed loop with its planning model");
-  bench_mpc->add_option("--problem", mpc.problem, "ballbot-manipulator | ballbot-base")
-      ->check(CLI::IsMember({"ballbot-manipulator", "ballbot-base"}));
+  bench_mpc
+      ->add_option("--problem", mpc.problem,
+                   "ballbot-manipulator | ballbot-environment | ballbot-base")
+      ->check(CLI::IsMember({"ballbot-manipulator", "ballbot-environment", "ballbot-base"}));
   bench_mpc->add_option("--updates", mpc.updates, "MPC updates (5 ms apart)")
       ->check(CLI::Range(10, 1000000));
   bench_mpc->add_option("--config", mpc.config, "MPC settings YAML (default config/mpc.yaml)")

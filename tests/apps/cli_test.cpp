@@ -170,3 +170,25 @@ TEST(Cli, EveryLogRowHasAsManyFieldsAsTheHeader) {
     ASSERT_EQ(fields(line), header) << line;
 }
 }  // namespace
+
+namespace {
+
+// `aimpc bench mpc --problem ballbot-environment`: the MPC with the robot-environment model in
+// closed loop prints one JSON object naming the problem, with no failed update.
+TEST(Cli, BenchMpcWithTheEnvironmentModelPrintsItsJson) {
+  const Result r = aimpc("bench mpc --problem ballbot-environment --updates 20");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"benchmark\": \"mpc\", \"problem\": \"ballbot-environment\""),
+            std::string::npos)
+      << r.output;
+  size_t zero_failures = 0;  // one and two threads
+  for (size_t at = r.output.find("\"failures\": 0,"); at != std::string::npos;
+       at = r.output.find("\"failures\": 0,", at + 1))
+    ++zero_failures;
+  EXPECT_EQ(zero_failures, 2u) << r.output;
+  const Result bad = aimpc("bench mpc --problem ballbot-door --updates 20");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.output.find("--problem"), std::string::npos) << bad.output;
+}
+
+}  // namespace
