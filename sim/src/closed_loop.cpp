@@ -263,9 +263,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
   long ee_n = 0;
   Eigen::Vector2d start(x0[w.dof_x], x0[w.dof_y]);
   bool task_started = false;
-  double interaction_x0 = 0.0;
   bool rebase_pending = false;
-  Eigen::Vector3d door_grasp0 = Eigen::Vector3d::Zero();
   double door_ref_deg = 0.0, door_est_deg = 0.0, door_true_deg = 0.0;
   double door_sq_est = 0.0, door_sq_true = 0.0, lift_sq = 0.0;
   long door_n = 0, lift_n = 0, grasp_force_n = 0;
@@ -330,8 +328,6 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       const Eigen::Vector2d ball_measured(xm[w.dof_x], xm[w.dof_y]);
       if (sc.task == TaskType::kPush || sc.task == TaskType::kDoor) task.rebaseBall(ball_measured);
       if (sc.task == TaskType::kDoor) door.start(ee_measured, ball_measured);
-      interaction_x0 = sc.interaction_direction.dot(task.eePosition(0.0));
-      door_grasp0 = ee_measured;
       rebase_pending = false;
     } else if (sc.task == TaskType::kDoor && task_started) {
       door.update(dt, ee_measured);
@@ -379,34 +375,7 @@ RunSummary runClosedLoop(const RunOptions& o, std::ostream& log, std::ostream& t
       }
     }
     if (o.controller && task_started) {
-      const Eigen::Vector3d& v = sc.interaction_direction;
-      const double h = 1e-3;
-      const Eigen::Vector3d pr = task.eePosition(tau), prp = task.eePosition(tau + h),
-                            prm = task.eePosition(tau - h);
-      interaction::InteractionTask it;
-      it.direction = v;
-      it.p_d = pr;
-      it.pdot_d = (prp - prm) / (2 * h);
-      it.x_d = v.dot(pr);
-      it.xdot_d = v.dot(it.pdot_d);
-      it.xddot_d = v.dot(prp - 2 * pr + prm) / (h * h);
-      it.x0 = interaction_x0;
-      if (sc.task == TaskType::kDoor) {
-        double th, thd, thdd;
-        task.doorAngle(tau, th, thd, thdd);
-        it.direction = door.direction(th);
-        it.task_frame = door.taskFrame(th);
-        it.p_d = door.gripperPosition(th);
-        it.pdot_d = door.gripperVelocity(th, thd);
-        const Eigen::Vector3d a_d = door.gripperAcceleration(th, thd, thdd);
-        it.x_d = it.direction.dot(it.p_d);
-        it.xdot_d = it.direction.dot(it.pdot_d);
-        it.xddot_d = it.direction.dot(a_d);
-        it.x0 = it.direction.dot(door_grasp0);
-      }
-      it.guide_mass = sc.guide_mass;
-      it.guide_stiffness = sc.guide_stiffness;
-      it.guide_damping = sc.guide_damping;
+      const interaction::InteractionTask it = task.interactionTask(tau);
       interaction::InteractionMeasurement im;
       im.p = ee_measured;
       im.pdot.noalias() = jee * xm.tail(nv);

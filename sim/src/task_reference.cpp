@@ -120,6 +120,33 @@ bool TaskReference::reaching(double t) const {
          t <= s_.reach_start + s_.reach_period;
 }
 
+interaction::InteractionTask TaskReference::interactionTask(double t) const {
+  interaction::InteractionTask it;
+  if (s_.task == TaskType::kDoor) {
+    double th, thd, thdd;
+    doorAngle(t, th, thd, thdd);
+    it.direction = door_->direction(th);
+    it.task_frame = door_->taskFrame(th);
+    it.p_d = door_->gripperPosition(th);
+    it.pdot_d = door_->gripperVelocity(th, thd);
+    it.xddot_d = it.direction.dot(door_->gripperAcceleration(th, thd, thdd));
+  } else {
+    const double h = 1e-3;
+    const Eigen::Vector3d pp = eePosition(t + h), pm = eePosition(t - h);
+    it.direction = s_.interaction_direction;
+    it.p_d = eePosition(t);
+    it.pdot_d = (pp - pm) / (2 * h);
+    it.xddot_d = it.direction.dot(pp - 2 * it.p_d + pm) / (h * h);
+  }
+  it.x_d = it.direction.dot(it.p_d);
+  it.xdot_d = it.direction.dot(it.pdot_d);
+  it.x0 = it.direction.dot(ee0_);
+  it.guide_mass = s_.guide_mass;
+  it.guide_stiffness = s_.guide_stiffness;
+  it.guide_damping = s_.guide_damping;
+  return it;
+}
+
 void TaskReference::fill(double t, double offset, double span, ocp::Reference& ref) {
   const int n = static_cast<int>(std::ceil(span / 0.05)) + 1;
   times_.resize(n);

@@ -1,7 +1,8 @@
 // TaskReference (sim/task_reference.h): each task's reference against its closed form: the
 // drive's quintic reaches the goal at rest in move_time, the reach goes out and back, the push
 // and lift follow the time-optimal rest-to-rest profile (duration d / v + v / a, bounded rate,
-// rate = derivative of the position), the knots are 0.05 s apart.
+// rate = derivative of the position), the push's interaction task carries the profile's rate and
+// acceleration along v, the knots are 0.05 s apart.
 #include "aimpc/sim/task_reference.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +22,14 @@ struct TaskWorld {
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(p.robot.nx());
   Eigen::Vector3d ee0{0.4, 0.0, 0.9};
   Eigen::Vector4d quat0{1.0, 0.0, 0.0, 0.0};
+  // 0.5 m along (0.6, 0.8, 0) with 0.15 m/s and 0.3 m/s^2: trapezoidal, 3.83 s
+  void push() {
+    s.task = TaskType::kPush;
+    s.push_distance = 0.5;
+    s.push_max_velocity = 0.15;
+    s.push_max_acceleration = 0.3;
+    s.interaction_direction = Eigen::Vector3d(0.6, 0.8, 0.0);
+  }
   int ix() const { return p.robot.omniwheels().dof_x; }
   int iy() const { return p.robot.omniwheels().dof_y; }
 };
@@ -64,11 +73,7 @@ TEST(TaskReference, ReachGoesOutAndBack) {
 
 TEST(TaskReference, PushMovesGraspPointAndBallOnTheTimeOptimalProfile) {
   TaskWorld u;
-  u.s.task = TaskType::kPush;
-  u.s.push_distance = 0.5;
-  u.s.push_max_velocity = 0.15;
-  u.s.push_max_acceleration = 0.3;
-  u.s.interaction_direction = Eigen::Vector3d(0.6, 0.8, 0.0);
+  u.push();
   TaskReference ref(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
   ref.rebaseBall(Eigen::Vector2d(0.1, 0.2));
   const double total = 0.5 / 0.15 + 0.15 / 0.3;  // trapezoidal: d / v + v / a
@@ -93,6 +98,32 @@ TEST(TaskReference, PushMovesGraspPointAndBallOnTheTimeOptimalProfile) {
   EXPECT_LT((ref.eePosition(total - 0.01) - u.ee0).norm(), 0.5 - 1e-6);
   EXPECT_NEAR((ref.eePosition(total) - u.ee0).norm(), 0.5, 1e-12);
   EXPECT_TRUE(ref.reaching(0.0));
+}
+
+TEST(TaskReference, PushInteractionTaskFollowsTheProfileAlongV) {
+  TaskWorld u;
+  u.push();
+  u.s.guide_mass = 50.0;
+  u.s.guide_stiffness = 2000.0;
+  u.s.guide_damping = 400.0;
+  TaskReference ref(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
+  const Eigen::Vector3d v = u.s.interaction_direction;
+  // accelerating (t < 0.5 s), cruising, braking (total 3.83 s), done
+  const double t[4] = {0.25, 2.0, 3.6, 5.0}, rate[4] = {0.075, 0.15, 0.3 * (3.8333333 - 3.6), 0};
+  const double accel[4] = {0.3, 0.0, -0.3, 0.0};
+  for (int i = 0; i < 4; ++i) {
+    const interaction::InteractionTask it = ref.interactionTask(t[i]);
+    EXPECT_EQ(it.direction, v);
+    EXPECT_LT((it.p_d - ref.eePosition(t[i])).norm(), 1e-15);
+    EXPECT_NEAR(it.x_d, v.dot(it.p_d), 1e-15);
+    EXPECT_NEAR(it.xdot_d, rate[i], 1e-6) << t[i];
+    EXPECT_LT((it.pdot_d - rate[i] * v).norm(), 1e-6) << t[i];
+    EXPECT_NEAR(it.xddot_d, accel[i], 1e-6) << t[i];
+    EXPECT_NEAR(it.x0, v.dot(u.ee0), 1e-15);
+    EXPECT_EQ(it.guide_mass, 50.0);
+    EXPECT_EQ(it.guide_stiffness, 2000.0);
+    EXPECT_EQ(it.guide_damping, 400.0);
+  }
 }
 
 TEST(TaskReference, LiftRisesFromLiftStartAndHolds) {

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "aimpc/interaction/interaction_controller.h"
 #include "aimpc/model/robot_model.h"
 #include "aimpc/ocp/reference.h"
 #include "aimpc/sim/scenario.h"
@@ -49,6 +50,13 @@ class TaskReference {
   // Whether the grasp-point tracking error counts at task time t (reach: while it moves; push,
   // door, lift: the whole task).
   bool reaching(double t) const;
+
+  // What an interaction controller tracks at task time t: the desired grasp point p_d, its
+  // velocity and, along the manipulation direction v, x_d, xdot_d, xddot_d; x0 = v^T (grasp point
+  // at the task start); the scenario's guide. Push, lift: v = interaction_direction, rates by
+  // central differences (1 ms) of the grasp-point reference. Door: v = the estimated arc's
+  // tangent at the reference angle, the task frame [tangential, radial, vertical], exact rates.
+  interaction::InteractionTask interactionTask(double t) const;
 
   // Knots every 0.05 s over absolute [t, t + span] into ref; the task time is t - offset.
   // Allocates only on the first call (or when span grows).
