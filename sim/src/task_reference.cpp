@@ -13,7 +13,8 @@ void quintic(double tau, double& s, double& ds) {
   ds = 30 * tau * tau * (1 - 2 * tau + tau * tau);
 }
 
-// Position and rate of a rest-to-rest profile at time t (0 before it starts, or none).
+// Position and rate of a rest-to-rest profile (push, lift) at time t from its start: 0 before
+// it starts or when there is none.
 void sampleProfile(const std::optional<tasks::TimeOptimalProfile>& p, double t, double& s,
                    double& sd) {
   double sdd;
@@ -33,11 +34,6 @@ TaskReference::TaskReference(const Scenario& s, const model::RobotModel& m,
   if (s.task == TaskType::kPush)
     push_ = tasks::TimeOptimalProfile::plan(0.0, 0.0, s.push_distance, s.push_max_velocity,
                                             s.push_max_acceleration);
-}
-
-void TaskReference::lift(double t, double& h, double& hd, double& hdd) const {
-  h = hd = hdd = 0.0;
-  if (lift_) lift_->sample(t - s_.lift_start, h, hd, hdd);
 }
 
 void TaskReference::doorAngle(double t, double& th, double& thd, double& thdd) const {
@@ -86,8 +82,8 @@ Eigen::Vector3d TaskReference::eePosition(double t) const {
     return door_->gripperPosition(th);
   }
   if (s_.task == TaskType::kLift) {
-    double h, hd, hdd;
-    lift(t, h, hd, hdd);
+    double h, rate;
+    sampleProfile(lift_, t - s_.lift_start, h, rate);
     return ee0_ + Eigen::Vector3d(0.0, 0.0, h);
   }
   if (s_.task == TaskType::kPush) {

@@ -6,6 +6,7 @@
 
 #include <thread>
 
+#include "aimpc/config/mpc_settings.h"
 #include "aimpc/mpc/mpc_thread.h"
 #include "aimpc/mpc/policy_exchange.h"
 #include "aimpc/ocp/quadratic_cost.h"
@@ -206,12 +207,12 @@ TEST(MpcThread, PostedParametersReachTheModelWithoutAllocation) {
   EXPECT_EQ(runner.failures(), 0);
 }
 
-// The grid of config/mpc.yaml: 40 intervals from 20 ms, RK4 substeps of at most 30 ms (the
-// composite steps must not allocate either).
+// The settings of config/mpc.yaml, RK4 substeps included (the composite steps must not
+// allocate either).
 MpcSettings shippedGrid() {
-  MpcSettings s;
-  s.grid = solver::TimeGrid::geometric(40, 1.5, 0.02);
-  s.slq.max_integration_step = 0.03;
+  MpcSettings s =
+      config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
+  EXPECT_GT(s.slq.max_integration_step, 0.0);
   return s;
 }
 

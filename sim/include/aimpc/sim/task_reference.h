@@ -35,8 +35,6 @@ class TaskReference {
                 const Eigen::Vector3d& ee0, const Eigen::Vector4d& ee_quat0,
                 const tasks::DoorTask* door);
 
-  // Lift height offset [m], its rate [m/s] and acceleration [m/s^2] at task time t.
-  void lift(double t, double& h, double& hd, double& hdd) const;
   // Door-angle reference [rad, rad/s, rad/s^2] at task time t (>= now, along the current plan).
   void doorAngle(double t, double& th, double& thd, double& thdd) const;
   // The task time of the current tick (the door plan starts there).
