@@ -16,6 +16,22 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(AIMPC_BUILD_TESTS "Build the unit tests" ON)
 option(AIMPC_WERROR "Treat warnings as errors" OFF)
+# Shared by default: the data (models, config, scripts) is found at run time next to the library
+# file (sim::findDataDirectory, dladdr); a static build falls back to the executable's folder.
+option(BUILD_SHARED_LIBS "Build the aimpc libraries as shared libraries" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+# Install layout. The data folder is fixed (sim::findDataDirectory looks for share/aimpc next to
+# the library's and the executable's folder); the build tree has the same layout.
+set(AIMPC_INSTALL_DATADIR share/aimpc)
+set(AIMPC_INSTALL_INCLUDEDIR include)  # = the $<INSTALL_INTERFACE:include> of every module
+set(AIMPC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/aimpc)
+# RPATH: the build tree uses absolute build/lib paths (CMake's default); an install uses only
+# $ORIGIN-relative ones, so it stays relocatable and holds no build path.
+file(RELATIVE_PATH AIMPC_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${AIMPC_BIN_TO_LIB}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH OFF)
 
 add_compile_options(-Wall -Wextra)
 if(AIMPC_WERROR)
@@ -30,10 +46,26 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
-# Absolute path of the shipped MJCF models, compiled into the app and the tests so that
-# they run from any working directory.
+# Source folders of the shipped data. Only tests may compile them in (tests/apps); the libraries
+# and the app find the data at run time (sim::findDataDirectory).
 set(AIMPC_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 set(AIMPC_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
+
+# The build tree gets the install's data layout: build/share/aimpc/{models,config} link to the
+# source folders, build/share/aimpc/scripts/plot_paper.py to the script (copies where symbolic
+# links fail), so that build/bin/aimpc and the tests find them as an installed binary does.
+set(AIMPC_BUILD_DATADIR ${CMAKE_BINARY_DIR}/${AIMPC_INSTALL_DATADIR})
+file(MAKE_DIRECTORY ${AIMPC_BUILD_DATADIR}/scripts)
+foreach(link models config scripts/plot_paper.py)
+  if(link STREQUAL "scripts/plot_paper.py")
+    set(target ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_paper.py)
+  else()
+    set(target ${CMAKE_CURRENT_SOURCE_DIR}/${link})
+  endif()
+  if(IS_SYMLINK ${AIMPC_BUILD_DATADIR}/${link} OR NOT EXISTS ${AIMPC_BUILD_DATADIR}/${link})
+    file(CREATE_LINK ${target} ${AIMPC_BUILD_DATADIR}/${link} SYMBOLIC COPY_ON_ERROR)
+  endif()
+endforeach()
 
 if(AIMPC_BUILD_TESTS)
   enable_testing()
@@ -48,6 +80,58 @@ add_subdirectory(solver)
 add_subdirectory(mpc)
 add_subdirectory(interaction)
 add_subdirectory(tasks)
+add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(config_io)
 add_subdirectory(apps)
+
+# ---- Install and the exported package (find_package(aimpc)) ------------------------------------
+# Every library module: its target aimpc_<name> (build-tree alias aimpc::<name>), exported as
+# aimpc::<name>, headers from <module folder>/include. A new module: add its name here.
+set(AIMPC_MODULES model ocp solver mpc interaction tasks control sim config)
+
+# aimpc::aimpc: everything (an INTERFACE target over every module).
+add_library(aimpc_all INTERFACE)
+list(TRANSFORM AIMPC_MODULES PREPEND aimpc:: OUTPUT_VARIABLE _aimpc_aliases)
+target_link_libraries(aimpc_all INTERFACE ${_aimpc_aliases})
+set_target_properties(aimpc_all PROPERTIES EXPORT_NAME aimpc)
+target_compile_features(aimpc_all INTERFACE cxx_std_20)
+add_library(aimpc::aimpc ALIAS aimpc_all)
+
+set(_aimpc_targets)
+foreach(module ${AIMPC_MODULES})
+  set(t aimpc_${module})
+  if(NOT TARGET ${t})
+    message(FATAL_ERROR "AIMPC_MODULES lists '${module}' but there is no target ${t}")
+  endif()
+  set_target_properties(${t} PROPERTIES
+    EXPORT_NAME ${module}
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    INSTALL_RPATH "$ORIGIN")
+  # The public headers need C++20; consumers get it from the targets.
+  target_compile_features(${t} INTERFACE cxx_std_20)
+  get_target_property(module_dir ${t} SOURCE_DIR)
+  install(DIRECTORY ${module_dir}/include/ DESTINATION ${AIMPC_INSTALL_INCLUDEDIR})
+  list(APPEND _aimpc_targets ${t})
+endforeach()
+
+install(TARGETS ${_aimpc_targets} aimpc_all EXPORT aimpcTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS aimpc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models/ DESTINATION ${AIMPC_INSTALL_DATADIR}/models)
+install(DIRECTORY config/ DESTINATION ${AIMPC_INSTALL_DATADIR}/config)
+install(PROGRAMS scripts/plot_paper.py DESTINATION ${AIMPC_INSTALL_DATADIR}/scripts)
+
+install(EXPORT aimpcTargets NAMESPACE aimpc:: DESTINATION ${AIMPC_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/aimpcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/aimpcConfig.cmake
+  INSTALL_DESTINATION ${AIMPC_INSTALL_CMAKEDIR}
+  PATH_VARS AIMPC_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/aimpcConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aimpcConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/aimpcConfigVersion.cmake
+        DESTINATION ${AIMPC_INSTALL_CMAKEDIR})

@@ -9,8 +9,8 @@ add_library(aimpc_config
   src/config_writer.cpp
   src/mpc_settings.cpp
   src/scenario.cpp
-  src/controller_settings.cpp)
-target_include_directories(aimpc_config PUBLIC include)
+  src/controller_settings.cpp
+  src/robot_spec.cpp)
+target_include_directories(aimpc_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aimpc_config PUBLIC yaml-cpp aimpc::mpc aimpc::sim aimpc::interaction)
-target_compile_definitions(aimpc_config PRIVATE AIMPC_DEFAULT_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
 add_library(aimpc::config ALIAS aimpc_config)

@@ -12,7 +12,7 @@ add_library(aimpc_model
   src/forward_dynamics.cpp
   src/generalized_momentum.cpp
   src/environment_dynamics.cpp)
-target_include_directories(aimpc_model PUBLIC include PRIVATE src)
+target_include_directories(aimpc_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include> PRIVATE src)
 target_link_libraries(aimpc_model PUBLIC Eigen3::Eigen)
 add_library(aimpc::model ALIAS aimpc_model)
 # No errno from sqrt/sin/cos: lets the compiler inline them (results unchanged).

@@ -9,6 +9,6 @@ add_library(aimpc_ocp
   src/problem.cpp
   src/robot_problem.cpp
   src/robot_environment_dynamics.cpp)
-target_include_directories(aimpc_ocp PUBLIC include)
+target_include_directories(aimpc_ocp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aimpc_ocp PUBLIC aimpc::model)
 add_library(aimpc::ocp ALIAS aimpc_ocp)

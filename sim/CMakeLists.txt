@@ -4,11 +4,12 @@ add_library(aimpc_sim
   src/planning_actuation.cpp
   src/ballbot_state.cpp
   src/sim_profile.cpp
-  src/measurement_model.cpp
-  src/closed_loop.cpp
-  src/task_reference.cpp
-  src/door_scene.cpp)
-target_include_directories(aimpc_sim PUBLIC include)
-target_link_libraries(aimpc_sim PUBLIC aimpc::tasks aimpc::interaction aimpc::mpc aimpc::model mujoco::mujoco fmt::fmt)
-target_compile_definitions(aimpc_sim PRIVATE AIMPC_DEFAULT_MODELS_DIR="${AIMPC_MODELS_DIR}")
+  src/world.cpp
+  src/episode_metrics.cpp
+  src/recorder.cpp
+  src/episode.cpp
+  src/door_scene.cpp
+  src/sensor_model.cpp)
+target_include_directories(aimpc_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(aimpc_sim PUBLIC aimpc::control aimpc::tasks aimpc::interaction aimpc::mpc aimpc::model mujoco::mujoco fmt::fmt)
 add_library(aimpc::sim ALIAS aimpc_sim)

@@ -275,7 +275,7 @@ int benchPaper(const BenchPaperOptions& o) {
 
   fmt::print("\n{}", table);
   if (o.plots) {
-    const std::string script = config::configDirectory() + "/../scripts/plot_paper.py";
+    const std::string script = config::scriptsDirectory() + "/plot_paper.py";
     // Debian's interpreter (python3-matplotlib) before whatever python3 the PATH finds first
     const char* python =
         std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";

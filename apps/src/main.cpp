@@ -71,6 +71,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--mpc-config", run.mpc_config, "MPC settings (default config/mpc.yaml)");
   run_cmd->add_option("--controller", run.controller,
                       "interaction controller: none | pd | miac | mrac | FILE");
+  run_cmd->add_option("--robot", run.robot,
+                      "robot description: NAME (models/robots/NAME.yaml) or FILE; default: the "
+                      "scenario's robot");
   run_cmd->add_option("--out", run.out, "output folder")->required();
 
   try {

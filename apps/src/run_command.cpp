@@ -7,9 +7,11 @@
 
 #include "aimpc/config/controller_settings.h"
 #include "aimpc/config/mpc_settings.h"
+#include "aimpc/config/robot_spec.h"
 #include "aimpc/config/scenario.h"
-#include "aimpc/sim/closed_loop.h"
+#include "aimpc/sim/episode.h"
 #include "aimpc/sim/mujoco_handle.h"
+#include "aimpc/sim/recorder.h"
 
 namespace aimpc::apps {
 namespace {
@@ -28,6 +30,8 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
   const std::string scenario_file = config::scenarioPath(o.scenario);
   const config::YamlDocument sdoc = config::loadYamlFile(scenario_file);
   run.scenario = config::readScenario(sdoc.root());
+  const std::string robot = o.robot.empty() ? run.scenario.robot : o.robot;
+  run.robot = config::loadRobotSpec(robot);
   const std::string mpc_file =
       o.mpc_config.empty() ? config::configDirectory() + "/mpc.yaml" : o.mpc_config;
   const config::YamlDocument mdoc = config::loadYamlFile(mpc_file);
@@ -47,9 +51,9 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
   }
   effective = fmt::format(
       "# aimpc run: the configuration this run used, defaults applied\n"
-      "run:\n  scenario_file: \"{}\"\n  mpc_file: \"{}\"\n  profile: \"{}\"\n  mode: \"{}\"\n"
+      "run:\n  scenario_file: \"{}\"\n  robot_file: \"{}\"\n  mpc_file: \"{}\"\n  profile: \"{}\"\n  mode: \"{}\"\n"
       "  seed: {}\n  duration: {}\nscenario:\n{}mpc:\n{}{}",
-      scenario_file, mpc_file, o.profile, o.mode, o.seed, run.scenario.duration,
+      scenario_file, run.robot.file, mpc_file, o.profile, o.mode, o.seed, run.scenario.duration,
       indent(config::effectiveYaml(sdoc)), indent(config::effectiveYaml(mdoc)), controller_yaml);
 }
 
@@ -69,7 +73,7 @@ int runToFolder(const sim::RunOptions& run, const std::string& effective, const 
     return 2;
   }
   try {
-    summary = sim::runClosedLoop(run, log, timing);
+    summary = sim::runEpisode(run, log, timing);
   } catch (const std::exception& e) {
     error = e.what();
     return 2;

@@ -1,11 +1,11 @@
-// `aimpc run`: one closed-loop scenario in MuJoCo (sim/closed_loop.h). Writes
+// `aimpc run`: one closed-loop scenario in MuJoCo (sim/episode.h). Writes
 // DIR/effective_config.yaml, DIR/log.csv, DIR/timing.csv and DIR/summary.json.
 // Returns the exit code: 0 success, 1 task failure (fall, fault), 2 bad input.
 #pragma once
 
 #include <string>
 
-#include "aimpc/sim/closed_loop.h"
+#include "aimpc/sim/episode.h"
 
 namespace aimpc::apps {
 
@@ -17,6 +17,8 @@ struct RunCommandOptions {
   double duration = -1.0;           // [s] overrides the scenario's when > 0
   std::string mpc_config;           // default config/mpc.yaml
   std::string controller = "none";  // none | pd | miac | mrac | FILE (controller YAML)
+  std::string robot;                // robot description NAME (models/robots/NAME.yaml) or FILE;
+                                    // "" = the scenario's robot (default ballbot)
   std::string out;                  // output folder (created)
 };
 

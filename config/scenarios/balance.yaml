@@ -2,10 +2,13 @@
 name: balance
 task: balance                # balance | drive | reach
 duration: 20.0               # [s] simulated time
-initial:
-  arm: [0.0, 0.0, 0.0]       # [rad] shoulder_yaw, shoulder_pitch, elbow at t = 0 (arm up)
-  base_pitch: 0.0            # [rad] initial base tilt
-  base_roll: 0.0             # [rad]
+robot: ballbot               # models/robots/ballbot.yaml
+initial:                     # planning dof -> value at t = 0 [rad] (over the robot's pose)
+  shoulder_yaw: 0.0
+  shoulder_pitch: 0.0
+  elbow: 0.0
+  base_pitch: 0.0
+  base_roll: 0.0
 loop:
   mpc_period: 0.005          # [s] between MPC updates (a multiple of the 1 ms sim step)
   mpc_latency: 0.0           # [s] delay from an MPC update to its policy taking effect (sync)

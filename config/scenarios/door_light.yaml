@@ -6,10 +6,13 @@ name: door_light
 task: door
 scene: door                  # models/truth/door.xml
 duration: 9.0                # [s] task time (the profile takes 5.9 s)
-initial:
-  arm: [0.0, 0.3, 0.6]       # [rad]
-  base_pitch: 0.0            # [rad]
-  base_roll: 0.0             # [rad]
+robot: ballbot               # models/robots/ballbot.yaml
+initial:                     # planning dof -> value at t = 0 [rad] (over the robot's pose)
+  shoulder_yaw: 0.0
+  shoulder_pitch: 0.3
+  elbow: 0.6
+  base_pitch: 0.0
+  base_roll: 0.0
 interaction:
   direction: [1.0, 0.0, 0.0] # unused by the door (v is the estimated arc's tangent)
   # The hinge holds the handle across v: the MPC model's guide (see push.yaml).

@@ -2,10 +2,13 @@
 name: drive
 task: drive
 duration: 8.0                # [s]
-initial:
-  arm: [0.0, 0.3, 0.6]       # [rad]
-  base_pitch: 0.0            # [rad]
-  base_roll: 0.0             # [rad]
+robot: ballbot               # models/robots/ballbot.yaml
+initial:                     # planning dof -> value at t = 0 [rad] (over the robot's pose)
+  shoulder_yaw: 0.0
+  shoulder_pitch: 0.3
+  elbow: 0.6
+  base_pitch: 0.0
+  base_roll: 0.0
 drive:
   goal: [1.0, 0.0]           # [m] world x, y of the ball centre (starts at the origin)
   move_time: 4.0             # [s] rest-to-rest quintic from the start to the goal

@@ -4,10 +4,13 @@
 name: lift
 task: lift
 duration: 8.0                # [s] task time
-initial:
-  arm: [0.0, 0.7, 0.8]       # [rad] grasp point about 0.9 m high, lifted to 1.2 m
-  base_pitch: 0.0            # [rad]
-  base_roll: 0.0             # [rad]
+robot: ballbot               # models/robots/ballbot.yaml
+initial:                     # planning dof -> value at t = 0 [rad] (over the robot's pose)
+  shoulder_yaw: 0.0
+  shoulder_pitch: 0.7
+  elbow: 0.8                   # [rad] grasp point about 0.9 m high, lifted to 1.2 m
+  base_pitch: 0.0
+  base_roll: 0.0
 interaction:
   direction: [0.0, 0.0, 1.0] # v: up
   payload_mass: 2.0          # [kg] truth only, grasped at task start

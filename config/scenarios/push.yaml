@@ -4,10 +4,13 @@ name: push
 task: push
 scene: push                  # models/truth/push.xml: the cart and the "grasp" connect
 duration: 7.0                # [s] task time
-initial:
-  arm: [0.0, 0.3, 0.6]       # [rad]
-  base_pitch: 0.0            # [rad]
-  base_roll: 0.0             # [rad]
+robot: ballbot               # models/robots/ballbot.yaml
+initial:                     # planning dof -> value at t = 0 [rad] (over the robot's pose)
+  shoulder_yaw: 0.0
+  shoulder_pitch: 0.3
+  elbow: 0.6
+  base_pitch: 0.0
+  base_roll: 0.0
 interaction:
   direction: [1.0, 0.0, 0.0] # manipulation direction v (world): along the rail
   # The rail holds the handle across v. The MPC model knows this structure (not the cart's

@@ -3,10 +3,13 @@
 name: reach
 task: reach
 duration: 8.0                # [s]
-initial:
-  arm: [0.0, 0.3, 0.6]       # [rad]
-  base_pitch: 0.0            # [rad]
-  base_roll: 0.0             # [rad]
+robot: ballbot               # models/robots/ballbot.yaml
+initial:                     # planning dof -> value at t = 0 [rad] (over the robot's pose)
+  shoulder_yaw: 0.0
+  shoulder_pitch: 0.3
+  elbow: 0.6
+  base_pitch: 0.0
+  base_roll: 0.0
 reach:
   offset: [0.3, 0.0, 0.0]    # [m] world displacement of the grasp point at the far end
   period: 6.0                # [s] out in period / 2, back in period / 2 (quintic each way)

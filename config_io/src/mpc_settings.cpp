@@ -2,15 +2,16 @@
 
 #include <cstdlib>
 
-#ifndef AIMPC_DEFAULT_CONFIG_DIR
-#error "AIMPC_DEFAULT_CONFIG_DIR must be defined by the build"
-#endif
+#include "aimpc/sim/mujoco_handle.h"
 
 namespace aimpc::config {
 
 std::string configDirectory() {
-  if (const char* env = std::getenv("AIMPC_CONFIG_DIR"); env && *env) return env;
-  return AIMPC_DEFAULT_CONFIG_DIR;
+  return sim::findDataDirectory("config", "AIMPC_CONFIG_DIR");
+}
+
+std::string scriptsDirectory() {
+  return sim::findDataDirectory("scripts", "");
 }
 
 mpc::MpcSettings readMpcSettings(const YamlNode& node) {

@@ -25,25 +25,27 @@ sim::Scenario readScenario(const YamlNode& node) {
   s.name = node.string("name");
   const std::string task =
       node.choice("task", {"balance", "drive", "reach", "push", "door", "lift"});
-  s.task = task == "balance" ? sim::TaskType::kBalance
-           : task == "drive" ? sim::TaskType::kDrive
-           : task == "reach" ? sim::TaskType::kReach
-           : task == "push"  ? sim::TaskType::kPush
-           : task == "door"  ? sim::TaskType::kDoor
-                             : sim::TaskType::kLift;
+  s.task = task == "balance" ? control::TaskType::kBalance
+           : task == "drive" ? control::TaskType::kDrive
+           : task == "reach" ? control::TaskType::kReach
+           : task == "push"  ? control::TaskType::kPush
+           : task == "door"  ? control::TaskType::kDoor
+                             : control::TaskType::kLift;
   s.scene = node.stringOr("scene", "");
   s.duration = node.number("duration", Range{0.0, 3600.0, false, true});
-  const YamlNode init = node.child("initial");
-  s.initial_arm = vec3(init, "arm", inRange(-3.2, 3.2));
-  s.initial_pitch = init.number("base_pitch", inRange(-0.5, 0.5));
-  s.initial_roll = init.number("base_roll", inRange(-0.5, 0.5));
-  if (s.task == sim::TaskType::kDrive) {
+  s.robot = node.stringOr("robot", "ballbot");
+  if (node.has("initial")) {  // planning dof name -> value, over the robot's initial pose
+    const YamlNode init = node.child("initial");
+    for (const std::string& dof : init.keys())
+      s.initial_pose[dof] = init.number(dof, inRange(-10.0, 10.0));
+  }
+  if (s.task == control::TaskType::kDrive) {
     const YamlNode drive = node.child("drive");
     const auto goal = drive.numbers("goal", 2, inRange(-100, 100));
     s.goal = {goal[0], goal[1]};
     s.move_time = drive.number("move_time", greaterThan(0.0));
   }
-  if (s.task == sim::TaskType::kReach) {
+  if (s.task == control::TaskType::kReach) {
     const YamlNode reach = node.child("reach");
     s.reach_offset = vec3(reach, "offset", inRange(-1.0, 1.0));
     s.reach_period = reach.number("period", greaterThan(0.0));
@@ -51,7 +53,7 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.ee_position_weight = reach.number("position_weight", nonNegative());
     s.ee_orientation_weight = reach.number("orientation_weight", nonNegative());
   }
-  if (s.task == sim::TaskType::kPush) {
+  if (s.task == control::TaskType::kPush) {
     const YamlNode push = node.child("push");
     s.push_distance = push.number("distance", Range{0.0, 5.0, false, true});
     s.push_max_velocity = push.number("max_velocity", greaterThan(0.0));
@@ -59,7 +61,7 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.ee_position_weight = push.number("position_weight", nonNegative());
     s.ee_orientation_weight = push.number("orientation_weight", nonNegative());
   }
-  if (s.task == sim::TaskType::kDoor) {
+  if (s.task == control::TaskType::kDoor) {
     const YamlNode door = node.child("door");
     s.door_target_deg = door.number("target_deg", Range{0.0, 120.0, false, true});
     s.door_max_rate = door.number("max_rate", greaterThan(0.0));
@@ -67,6 +69,7 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.door_nominal_radius = door.number("nominal_radius", inRange(0.2, 2.0));
     s.door_ball_arc = door.boolean("ball_arc");
     s.door_ball_weight = door.numberOr("ball_weight", 0.0, nonNegative());
+    s.door_measurement_std = door.numberOr("measurement_std", 1.2e-3, inRange(1e-5, 0.1));
     s.ee_position_weight = door.number("position_weight", nonNegative());
     s.ee_orientation_weight = door.number("orientation_weight", nonNegative());
     if (door.has("scene")) {
@@ -87,7 +90,7 @@ sim::Scenario readScenario(const YamlNode& node) {
       o.finish();
     }
   }
-  if (s.task == sim::TaskType::kLift) {
+  if (s.task == control::TaskType::kLift) {
     const YamlNode lift = node.child("lift");
     s.lift_height = lift.number("height", inRange(-1.0, 1.0));
     s.lift_start = lift.number("start", nonNegative());
@@ -127,8 +130,8 @@ sim::Scenario readScenario(const YamlNode& node) {
     opt("encoder_rate_noise", p.encoder_rate_noise, inRange(0.0, 1.0));
     opt("imu_angle_noise", p.imu_angle_noise, inRange(0.0, 0.1));
     opt("imu_rate_noise", p.imu_rate_noise, inRange(0.0, 1.0));
-    opt("odometry_position_noise", p.odometry_position_noise, inRange(0.0, 0.1));
-    opt("odometry_velocity_noise", p.odometry_velocity_noise, inRange(0.0, 1.0));
+    opt("wheel_angle_noise", p.wheel_angle_noise, inRange(0.0, 0.5));
+    opt("wheel_rate_noise", p.wheel_rate_noise, inRange(0.0, 5.0));
     opt("torque_noise", p.torque_noise, inRange(0.0, 5.0));
     opt("torque_bias", p.torque_bias, inRange(0.0, 5.0));
     if (pr.has("actuation_latency_ticks")) {

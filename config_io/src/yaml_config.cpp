@@ -314,6 +314,13 @@ bool YamlNode::has(std::string_view key) const {
   return find(key).has_value();
 }
 
+std::vector<std::string> YamlNode::keys() const {
+  std::vector<std::string> out;
+  for (const auto& entry : map_)
+    out.push_back(entry.first.Scalar());
+  return out;
+}
+
 double YamlNode::number(std::string_view key, const Range& range) const {
   const Entry entry = require(key);
   const Where where{state_->file, pathOf(key), lineOf(entry.first)};

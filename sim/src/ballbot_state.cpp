@@ -32,18 +32,19 @@ void setQuat(mjtNum* dst, const Eigen::Quaterniond& q) {
 
 BallbotTruthState::BallbotTruthState(const mjModel* m, const model::RobotModel& planning)
     : planning_(planning) {
-  if (!planning.hasOmniwheels())
-    throw MujocoError("BallbotTruthState: the planning model has no omniwheel base");
-  const int ball = joint(m, "ball_free", mjJNT_FREE);
-  const int base = joint(m, "base_ball", mjJNT_BALL);
-  ball_qpos_ = m->jnt_qposadr[ball];
-  ball_dof_ = m->jnt_dofadr[ball];
-  base_qpos_ = m->jnt_qposadr[base];
-  base_dof_ = m->jnt_dofadr[base];
-  ball_radius_ = planning.omniwheels().ball_radius;
   const auto& w = planning.omniwheels();
+  if (planning.hasOmniwheels()) {
+    const int ball = joint(m, "ball_free", mjJNT_FREE);
+    const int base = joint(m, "base_ball", mjJNT_BALL);
+    ball_qpos_ = m->jnt_qposadr[ball];
+    ball_dof_ = m->jnt_dofadr[ball];
+    base_qpos_ = m->jnt_qposadr[base];
+    base_dof_ = m->jnt_dofadr[base];
+    ball_radius_ = w.ball_radius;
+  }
   for (int i = 0; i < planning.nv(); ++i) {
-    if (i == w.dof_x || i == w.dof_y || i == w.dof_yaw || i == w.dof_pitch || i == w.dof_roll)
+    if (planning.hasOmniwheels() && (i == w.dof_x || i == w.dof_y || i == w.dof_yaw ||
+                                     i == w.dof_pitch || i == w.dof_roll))
       continue;
     const int j = mj_name2id(m, mjOBJ_JOINT, planning.dof(i).name.c_str());
     if (j < 0)
@@ -61,6 +62,11 @@ void BallbotTruthState::read(const mjModel* /*m*/, const mjData* d,
   const auto& w = planning_.omniwheels();
   auto q = x.head(nv);
   auto v = x.tail(nv);
+  for (size_t k = 0; k < arm_dof_.size(); ++k) {
+    q[arm_dof_[k]] = d->qpos[arm_truth_qpos_[k]];
+    v[arm_dof_[k]] = d->qvel[arm_truth_dof_[k]];
+  }
+  if (!planning_.hasOmniwheels()) return;
   q[w.dof_x] = d->qpos[ball_qpos_];
   q[w.dof_y] = d->qpos[ball_qpos_ + 1];
   v[w.dof_x] = d->qvel[ball_dof_];
@@ -82,10 +88,6 @@ void BallbotTruthState::read(const mjModel* /*m*/, const mjData* d,
   v[w.dof_yaw] = rates[0];
   v[w.dof_pitch] = rates[1];
   v[w.dof_roll] = rates[2];
-  for (size_t k = 0; k < arm_dof_.size(); ++k) {
-    q[arm_dof_[k]] = d->qpos[arm_truth_qpos_[k]];
-    v[arm_dof_[k]] = d->qvel[arm_truth_dof_[k]];
-  }
 }
 
 void BallbotTruthState::write(const mjModel* m, mjData* d,
@@ -96,6 +98,14 @@ void BallbotTruthState::write(const mjModel* m, mjData* d,
   const auto v = x.tail(nv);
   mju_copy(d->qpos, m->qpos0, m->nq);
   mju_zero(d->qvel, m->nv);
+  for (size_t k = 0; k < arm_dof_.size(); ++k) {
+    d->qpos[arm_truth_qpos_[k]] = q[arm_dof_[k]];
+    d->qvel[arm_truth_dof_[k]] = v[arm_dof_[k]];
+  }
+  if (!planning_.hasOmniwheels()) {
+    mj_forward(m, d);
+    return;
+  }
   d->qpos[ball_qpos_] = q[w.dof_x];
   d->qpos[ball_qpos_ + 1] = q[w.dof_y];
   d->qpos[ball_qpos_ + 2] = ball_radius_;
@@ -113,10 +123,6 @@ void BallbotTruthState::write(const mjModel* m, mjData* d,
   const Eigen::Vector3d w_rel = w_base_body - t.rotation.transpose() * w_ball;
   for (int i = 0; i < 3; ++i)
     d->qvel[base_dof_ + i] = w_rel[i];
-  for (size_t k = 0; k < arm_dof_.size(); ++k) {
-    d->qpos[arm_truth_qpos_[k]] = q[arm_dof_[k]];
-    d->qvel[arm_truth_dof_[k]] = v[arm_dof_[k]];
-  }
   mj_forward(m, d);
 }
 

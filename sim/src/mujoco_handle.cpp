@@ -1,13 +1,13 @@
 #include "aimpc/sim/mujoco_handle.h"
 
+#include <dlfcn.h>
 #include <fmt/format.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
-
-#ifndef AIMPC_DEFAULT_MODELS_DIR
-#error "AIMPC_DEFAULT_MODELS_DIR must be defined by the build"
-#endif
+#include <system_error>
+#include <vector>
 
 namespace aimpc::sim {
 namespace {
@@ -74,9 +74,79 @@ MjDataPtr makeData(const mjModel* model) {
   return MjDataPtr(d);
 }
 
+namespace {
+
+// A set, non-empty environment variable, or nullptr.
+const char* environmentValue(const std::string& name) {
+  if (name.empty()) return nullptr;
+  const char* value = std::getenv(name.c_str());
+  return value && *value ? value : nullptr;
+}
+
+std::filesystem::path resolved(const std::filesystem::path& p) {
+  std::error_code ec;
+  std::filesystem::path r = std::filesystem::canonical(p, ec);
+  return ec ? p.lexically_normal() : r;
+}
+
+// The file of the loaded object that holds this code: libaimpc_sim.so, or the executable when
+// linked statically (then glibc reports argv[0], skipped unless it is a path).
+std::filesystem::path thisObjectFile() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&thisObjectFile), &info) == 0 || !info.dli_fname) return {};
+  const std::string file = info.dli_fname;
+  if (file.find('/') == std::string::npos) return {};
+  return resolved(file);
+}
+
+}  // namespace
+
+std::string findDataDirectory(const std::string& sub, const std::string& env_var) {
+  if (const char* env = environmentValue(env_var)) return env;
+  if (const char* data = environmentValue("AIMPC_DATA_DIR"))
+    return (std::filesystem::path(data) / sub).string();
+
+  // <prefix>/share/aimpc/<sub>: <prefix> is the folder above the library's (two above for a
+  // multiarch lib/<triplet>), then the folder above the executable's.
+  struct Candidate {
+    std::filesystem::path dir;
+    std::string from;
+  };
+  std::vector<Candidate> candidates;
+  const auto add = [&](const std::filesystem::path& prefix, const std::string& from) {
+    const std::filesystem::path dir = (prefix / "share" / "aimpc" / sub).lexically_normal();
+    for (const Candidate& c : candidates)
+      if (c.dir == dir) return;
+    candidates.push_back({dir, from});
+  };
+  if (const std::filesystem::path lib = thisObjectFile(); !lib.empty()) {
+    const std::filesystem::path libdir = lib.parent_path();
+    add(libdir.parent_path(), lib.string());
+    if (libdir.parent_path().filename().string().starts_with("lib"))
+      add(libdir.parent_path().parent_path(), lib.string());
+  }
+  std::error_code ec;
+  if (const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+      !ec && !exe.empty()) {
+    const std::filesystem::path real = resolved(exe);
+    add(real.parent_path().parent_path(), real.string());
+  }
+
+  std::string tried;
+  for (const Candidate& c : candidates) {
+    if (std::filesystem::is_directory(c.dir, ec)) return c.dir.string();
+    tried += fmt::format("{}{} (from {})", tried.empty() ? "" : ", ", c.dir.string(), c.from);
+  }
+  const bool own_var = !env_var.empty();
+  throw std::runtime_error(fmt::format(
+      "aimpc: cannot find the shipped '{}' folder: {}$AIMPC_DATA_DIR {} unset and none of [{}] "
+      "exists; set {}AIMPC_DATA_DIR to the share/aimpc folder of an aimpc install or build tree",
+      sub, own_var ? "$" + env_var + " and " : "", own_var ? "are" : "is", tried,
+      own_var ? env_var + " to the " + sub + " folder or " : ""));
+}
+
 std::string modelsDirectory() {
-  if (const char* env = std::getenv("AIMPC_MODELS_DIR"); env && *env) return env;
-  return AIMPC_DEFAULT_MODELS_DIR;
+  return findDataDirectory("models", "AIMPC_MODELS_DIR");
 }
 
 std::string planningModelPath() {

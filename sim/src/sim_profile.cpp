@@ -16,8 +16,8 @@ SimProfile simProfile(const std::string& name) {
   p.encoder_rate_noise = 0.01;
   p.imu_angle_noise = 1e-3;
   p.imu_rate_noise = 5e-3;
-  p.odometry_position_noise = 5e-4;
-  p.odometry_velocity_noise = 5e-3;
+  p.wheel_angle_noise = 6.8e-3;  // -> 5.0e-4 m ball position (sim_profile.h)
+  p.wheel_rate_noise = 0.068;    // -> 5.0e-3 m/s ball velocity
   p.torque_noise = 0.05;
   p.torque_bias = 0.1;
   p.actuation_latency_ticks = 1;
@@ -38,8 +38,8 @@ SimProfile applyOverrides(SimProfile p, const SimProfileOverrides& o) {
   set(p.encoder_rate_noise, o.encoder_rate_noise);
   set(p.imu_angle_noise, o.imu_angle_noise);
   set(p.imu_rate_noise, o.imu_rate_noise);
-  set(p.odometry_position_noise, o.odometry_position_noise);
-  set(p.odometry_velocity_noise, o.odometry_velocity_noise);
+  set(p.wheel_angle_noise, o.wheel_angle_noise);
+  set(p.wheel_rate_noise, o.wheel_rate_noise);
   set(p.torque_noise, o.torque_noise);
   set(p.torque_bias, o.torque_bias);
   set(p.actuation_latency_ticks, o.actuation_latency_ticks);

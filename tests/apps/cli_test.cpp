@@ -76,7 +76,7 @@ class BadScenario : public ::testing::Test {
 
 TEST_F(BadScenario, UnknownKey) {
   expectRejected(variant("  move_time: 4.0", "  move_time: 4.0\n  movetime: 3.0"),
-                 "scenario.yaml:12: drive.movetime: unknown key (did you mean 'move_time'?)");
+                 "scenario.yaml:15: drive.movetime: unknown key (did you mean 'move_time'?)");
 }
 
 TEST_F(BadScenario, MissingKey) {
@@ -84,7 +84,7 @@ TEST_F(BadScenario, MissingKey) {
       variant(
           "  move_time: 4.0             # [s] rest-to-rest quintic from the start to the goal\n",
           ""),
-      "scenario.yaml:9: drive.move_time: missing key");
+      "scenario.yaml:12: drive.move_time: missing key");
 }
 
 TEST_F(BadScenario, MistypedValue) {
@@ -94,7 +94,7 @@ TEST_F(BadScenario, MistypedValue) {
 
 TEST_F(BadScenario, NonFiniteValue) {
   expectRejected(variant("  move_time: 4.0", "  move_time: .nan"),
-                 "scenario.yaml:11: drive.move_time: must be finite");
+                 "scenario.yaml:14: drive.move_time: must be finite");
 }
 
 TEST_F(BadScenario, OutOfRange) {

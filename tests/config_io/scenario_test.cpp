@@ -22,7 +22,7 @@ std::string errorOf(const std::string& text) {
 const char* kBase = R"(name: t
 task: balance
 duration: 1.0
-initial: {arm: [0.0, 0.3, 0.6], base_pitch: 0.0, base_roll: 0.0}
+initial: {shoulder_pitch: 0.3, elbow: 0.6, base_pitch: 0.0}
 loop: {mpc_period: 0.005, mpc_latency: 0.0, log_period: 0.01, fall_tilt_deg: 30.0,
        offset_observer_gain: 0.0, settle_time: 0.0}
 )";

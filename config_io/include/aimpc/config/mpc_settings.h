@@ -10,7 +10,11 @@ namespace aimpc::config {
 // Reads the keys of config/mpc.yaml under `node` (all required) and calls node.finish().
 // Throws ConfigError naming the key and line.
 mpc::MpcSettings readMpcSettings(const YamlNode& node);
-// Path of the shipped config/ folder (or $AIMPC_CONFIG_DIR).
+// The shipped config/ folder: $AIMPC_CONFIG_DIR, else $AIMPC_DATA_DIR/config, else
+// <prefix>/share/aimpc/config of the install (or build tree) holding the library
+// (sim::findDataDirectory, which throws std::runtime_error naming the places tried).
 std::string configDirectory();
+// The shipped scripts (plot_paper.py): $AIMPC_DATA_DIR/scripts, else <prefix>/share/aimpc/scripts.
+std::string scriptsDirectory();
 
 }  // namespace aimpc::config

@@ -112,6 +112,9 @@ class YamlNode {
   int line() const { return line_; }                    // 1-based line of its key, 0 = unknown
 
   bool has(std::string_view key) const;
+  // The keys of this map in file order (for maps whose keys are names, e.g. dof -> value);
+  // reading none of them: each still has to be read for finish() to accept it.
+  std::vector<std::string> keys() const;
 
   // Finite number in `range`. Errors: "missing key", "expected a number, got '<text>'" (or "got a
   // map" / "a sequence" / "null"), "must be finite", "must be in [a, b], got <text>".

@@ -4,6 +4,8 @@
 //   base body's world orientation, arm joint angles [rad]; v = their rates.
 // The ball's own rotation is not part of x: writing x sets it to roll without slip or spin,
 // omega_ball = [-ydot, xdot, 0] / R_b. Joint addresses are found by name once.
+// For a planning model without omniwheels (a fixed-base arm) every planning dof is a truth
+// joint of the same name.
 #pragma once
 
 #include <mujoco/mujoco.h>

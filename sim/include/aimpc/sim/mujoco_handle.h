@@ -35,7 +35,18 @@ std::string lastMujocoWarning();
 MjModelPtr loadModel(const std::string& path);
 MjDataPtr makeData(const mjModel* model);
 
-// Absolute paths of the shipped models (models/ in the source tree, or $AIMPC_MODELS_DIR).
+// The folder `sub` (models, config, scripts) of the shipped data, found at run time, never from
+// a compiled-in path, in this order:
+//   1. $<env_var> when set and non-empty (e.g. AIMPC_MODELS_DIR), used as is;
+//   2. $AIMPC_DATA_DIR/<sub> when AIMPC_DATA_DIR (an install's share/aimpc folder) is set;
+//   3. <prefix>/share/aimpc/<sub> where it exists, <prefix> being the folder above the one that
+//      holds libaimpc_sim (dladdr; also two above for a multiarch lib/<triplet>), then the
+//      folder above the executable's (/proc/self/exe; for static builds).
+// The build tree has the install's layout (build/lib, build/bin, build/share/aimpc/* linking to
+// the source folders), so build/bin/aimpc and the tests find the data as an install does.
+// Throws std::runtime_error naming every place tried and the variables to set.
+std::string findDataDirectory(const std::string& sub, const std::string& env_var);
+// The shipped MJCF models: findDataDirectory("models", "AIMPC_MODELS_DIR").
 std::string modelsDirectory();
 std::string planningModelPath();  // models/planning/ballbot.xml
 std::string truthModelPath();     // models/truth/ballbot.xml

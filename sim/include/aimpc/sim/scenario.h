@@ -1,93 +1,41 @@
-// A closed-loop scenario (issue 4): what the ballbot manipulator is asked to do in the truth
-// simulation. Loaded from YAML by aimpc::config::readScenario (config/scenarios/*.yaml, where
-// every key is documented with its unit).
+// A closed-loop scenario: the task the controller is given (control::TaskSettings) and the
+// world it is done in (the truth scene and what only the simulator knows). Loaded from YAML by
+// aimpc::config::readScenario (config/scenarios/*.yaml, where every key is documented with its
+// unit).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 
+#include "aimpc/control/task_settings.h"
 #include "aimpc/sim/door_scene.h"
 #include "aimpc/sim/sim_profile.h"
 
 namespace aimpc::sim {
 
-enum class TaskType { kBalance, kDrive, kReach, kPush, kDoor, kLift };
+using control::TaskType;
 
-struct Scenario {
+struct Scenario : control::TaskSettings {
   std::string name = "balance";
-  TaskType task = TaskType::kBalance;
-  double duration = 20.0;                          // [s]
-  Eigen::Vector3d initial_arm{0.0, 0.3, 0.6};      // [rad] shoulder yaw, pitch, elbow
-  double initial_pitch = 0.0, initial_roll = 0.0;  // [rad] base tilt at t = 0
-  // drive: the base moves from the origin to `goal` along a quintic in `move_time`
-  Eigen::Vector2d goal{1.0, 0.0};  // [m] world x, y
-  double move_time = 4.0;          // [s]
-  // reach: the grasp point moves by `reach_offset` (world) and back along a straight line,
-  // out in reach_period / 2 and back in reach_period / 2, starting at reach_start
-  Eigen::Vector3d reach_offset{0.3, 0.0, 0.0};   // [m]
-  double reach_period = 6.0, reach_start = 1.0;  // [s]
-  double ee_position_weight = 1.0e5;             // [1/m^2]
-  double ee_orientation_weight = 50.0;           // [-]
-  // push: the grasp point moves `push_distance` along interaction_direction on a rest-to-rest
-  // time-optimal (bang-coast-bang) profile with |v| <= push_max_velocity and
-  // |a| <= push_max_acceleration, in the scene `scene` (models/truth/<scene>.xml, which holds
-  // the pushed object and the "grasp" connect equality activated when the task starts)
-  double push_distance = 0.5;                                    // [m]
-  double push_max_velocity = 0.15, push_max_acceleration = 0.3;  // [m/s], [m/s^2]
-  std::string scene;                                             // "" = models/truth/ballbot.xml
-  // door (paper V.B): the gripper grasps the handle of models/truth/door.xml when the task
-  // starts and opens the door to door_target_deg. The door-angle reference comes from the
-  // time-optimal profile (|thetadot| <= door_max_rate, |thetaddot| <= door_max_acceleration)
-  // re-planned every tick from the previous reference; the door EKF (tasks/door_ekf.h)
-  // estimates hinge, radius and angle from the measured grasp point, starting from the
-  // nominal radius; the grasp-point reference lies on the estimated arc and v is its tangent.
-  // door_ball_arc: the ball follows the handle's arc shifted by the start offset, so that the
-  // base passes the frame (the paper's heavy door). door_overrides change the truth scene only.
-  double door_target_deg = 70.0;                              // [deg]
-  double door_max_rate = 0.25, door_max_acceleration = 0.25;  // [rad/s], [rad/s^2]
-  double door_nominal_radius = 0.75;                          // [m] the EKF's prior
-  bool door_ball_arc = true;
-  double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
-  DoorSceneParameters door_overrides;
-  // lift (paper V.C): the payload (payload_mass, truth only) is grasped when the task starts;
-  // from lift_start on the grasp point rises lift_height on a time-optimal rest-to-rest profile
-  // (|v| <= lift_max_velocity, |a| <= lift_max_acceleration) and is held there.
-  double lift_height = 0.3, lift_start = 1.0;                   // [m], [s] task time
-  double lift_max_velocity = 0.1, lift_max_acceleration = 0.2;  // [m/s], [m/s^2]
-  // closed loop
-  double mpc_period = 0.005;    // [s] between MPC updates
-  double mpc_latency = 0.0;     // [s] solve-to-apply delay (sync)
-  double log_period = 0.01;     // [s] between log.csv rows
-  double fall_tilt_deg = 30.0;  // [deg] a tilt beyond this is a fall
-  // Model-offset compensation: a momentum observer on the commanded torques estimates the
-  // generalized force the planning model misses (mass / COM errors) and the MPC adds it to its
-  // dynamics; the bandwidth of the observer and of a second low-pass [1/s], 0 = off.
-  double offset_observer_gain = 0.0;
-  // The run starts with the robot balancing at its initial state for settle_time [s] (as a real
-  // robot is switched on before it is given a task); the task clock and all metrics start after
-  // it, measured from the state reached then. 0 = none.
-  double settle_time = 0.0;
+  // The robot description (NAME = models/robots/NAME.yaml, or a file); `aimpc run --robot`
+  // overrides it.
+  std::string robot = "ballbot";
+  // The truth scene: models/truth/<scene>.xml ("" = the robot description's truth model). A
+  // scene holds the robot and the object (a cart, a door) and the "grasp" connect equality that
+  // the world activates when the controller closes the gripper.
+  std::string scene;
+  DoorSceneParameters door_overrides;  // door: changes to the truth door (door_scene.h)
+  double log_period = 0.01;            // [s] between log.csv rows
+  double fall_tilt_deg = 30.0;         // [deg] a true tilt beyond this is a fall (ends the run)
   // A force the truth world applies at the grasp point from disturbance_start on (world frame,
   // [N]); the controller is not told. Used to check the force estimate (optional in YAML).
   Eigen::Vector3d disturbance_force = Eigen::Vector3d::Zero();
   double disturbance_start = 0.0;  // [s] task time
-  // Interaction (with an interaction controller, `aimpc run --controller`): the manipulation
-  // direction v (world, normalized) along which the 1-D environment is modelled.
-  Eigen::Vector3d interaction_direction = Eigen::Vector3d::UnitZ();
-  // The mechanism holding a grasped handle on its path across v (a rail, a door hinge), as the
-  // MPC model's guide (model/environment_dynamics.h): a heavy, stiff, damped point across v.
-  // Task structure, not an estimate: the same for every controller. 0 = a free object.
-  double guide_mass = 0.0;       // [kg]
-  double guide_stiffness = 0.0;  // [N/m]
-  double guide_damping = 0.0;    // [N s/m]
   // Changes to the selected profile's mismatch and noise (optional `profile:` section).
   SimProfileOverrides profile_overrides;
-  // A payload rigidly held at the grasp point in the truth model only [kg] (unknown to the MPC).
+  // A payload rigidly held at the grasp point in the truth model only [kg] (unknown to the
+  // controller): grasped with the gripper for a task that grasps, there from t = 0 otherwise.
   double payload_mass = 0.0;
-  // Momentum observer on the MEASURED torques for the end-effector force estimate [1/s].
-  double force_observer_gain = 50.0;
 };
-
-const char* toString(TaskType t);
 
 }  // namespace aimpc::sim

@@ -1,23 +1,27 @@
-// The MPC driving the truth model in MuJoCo (issue 4, DESIGN.md sections 1 and 6): every tick
-// (the truth model's timestep, 1 ms) the measured planning state (measurement_model.h) goes
-// through the newest MPC policy, tau = u*(t) + K(t)(x*(t) - x), limited to the actuator limits
-// and applied after the profile's actuation latency; the MPC is updated every mpc_period with
-// the references of the scenario's task.
-//   synchronous mode: the update runs inside the loop on simulated time and its policy takes
-//     effect mpc_latency later; bit-reproducible for a given seed;
-//   real-time mode: the MPC runs in its own thread (mpc_thread.h), the loop is paced by the
-//     wall clock and swaps in the newest policy without blocking; updates slower than
-//     mpc_period count as overruns.
-// Any MuJoCo warning ends the run as a fault naming it; a tilt beyond fall_tilt_deg is a fall.
+// One episode: the controller (control::WholeBodyController) driving the simulated world
+// (world.h), recorded (recorder.h) and measured against the truth (episode_metrics.h). The loop
+// is the seam of DESIGN.md section 2, the same as any robot's:
+//
+//   readings = world.sense();  command = controller.update(t, readings);
+//   world.act(command);  recorder.record(...);  world.step();
+//
+//   synchronous mode: the MPC update runs inside the tick on simulated time and its policy
+//     takes effect mpc_latency later; bit-reproducible for a given seed;
+//   real-time mode: the MPC runs in its own thread, the loop is paced by the wall clock.
+// A true tilt beyond fall_tilt_deg is a fall, a door-frame contact or a MuJoCo warning a fault;
+// each ends the episode.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "aimpc/control/whole_body_controller.h"
 #include "aimpc/interaction/interaction_controller.h"
 #include "aimpc/mpc/mpc.h"
+#include "aimpc/sim/robot_spec.h"
 #include "aimpc/sim/scenario.h"
 #include "aimpc/sim/sim_profile.h"
 
@@ -29,11 +33,10 @@ struct RunOptions {
   mpc::MpcSettings mpc;
   bool realtime = false;
   unsigned seed = 1;
-  std::string truth_model;     // empty = models/truth/ballbot.xml
-  std::string planning_model;  // empty = models/planning/ballbot.xml
+  RobotSpec robot;             // the robot description (defaults: the shipped ballbot)
+  std::string truth_model;     // overrides the scene / the robot's truth model ("" = none)
   // Interaction controller (PD, MIAC or MRAC) feeding the MPC's environment model every tick;
-  // null = none (the MPC then plans with the robot alone). Both modes: in real time the terms
-  // travel with each observation to the MPC thread.
+  // null = none (the MPC then plans with the robot alone).
   std::shared_ptr<interaction::InteractionController> controller;
 };
 
@@ -46,6 +49,7 @@ struct RunSummary {
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   long mpc_updates = 0, mpc_failures = 0, overruns = 0;
   long mpc_restarts = 0;  // warm starts that failed and were re-solved from a cold start
+  std::string final_mode = "balance";  // the controller's mode at the end
   // during the settle phase (not part of the task metrics)
   double settle_max_tilt_deg = 0.0, settle_drift = 0.0;  // [deg], [m]
   // task metrics [m], from the end of the settle phase
@@ -53,6 +57,9 @@ struct RunSummary {
   double final_error = 0.0;                  // drive: |ball - goal| at the end
   double overshoot = 0.0;                    // drive: largest travel beyond the goal along the path
   double ee_rmse = 0.0, ee_max_error = 0.0;  // reach: grasp point vs its reference line
+  // The controller's state estimate against the truth: largest ball position and velocity
+  // error [m, m/s] over the run (0 for a fixed base).
+  double estimate_ball_error = 0.0, estimate_ball_rate_error = 0.0;
   // End-effector force ON the robot from the momentum observer (measured torques) and the
   // augmented Jacobian, mean over the last second, and the force the truth world applied [N].
   Eigen::Vector3d ee_force_estimate = Eigen::Vector3d::Zero();
@@ -72,11 +79,13 @@ struct RunSummary {
   bool succeeded() const { return !fell && !frame_contact && fault.empty(); }
 };
 
-// Runs the scenario. log: CSV rows every log_period (time first); timing: one CSV row per MPC
-// update with its wall time (kept out of log so that log is reproducible). Throws only for
-// bad options (missing model file...), before anything runs.
-RunSummary runClosedLoop(const RunOptions& options, std::ostream& log, std::ostream& timing);
+// The controller's configuration for the options' scenario (robot built from the robot
+// description's planning model).
+control::ControllerConfig controllerConfig(const RunOptions& options);
 
-std::string summaryJson(const RunOptions& options, const RunSummary& summary);
+// Runs the scenario. log: CSV rows every log_period (time first); timing: one CSV row per
+// synchronous MPC update with its wall time (kept out of log so that log is reproducible).
+// Throws only for bad options (missing model file, unknown name...), before anything runs.
+RunSummary runEpisode(const RunOptions& options, std::ostream& log, std::ostream& timing);
 
 }  // namespace aimpc::sim

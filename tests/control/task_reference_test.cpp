@@ -1,9 +1,9 @@
-// TaskReference (sim/task_reference.h): each task's reference against its closed form: the
+// TaskReference (control/task_reference.h): each task's reference against its closed form: the
 // drive's quintic reaches the goal at rest in move_time, the reach goes out and back, the push
 // and lift follow the time-optimal rest-to-rest profile (duration d / v + v / a, bounded rate,
 // rate = derivative of the position), the push's interaction task carries the profile's rate and
 // acceleration along v, the knots are 0.05 s apart.
-#include "aimpc/sim/task_reference.h"
+#include "aimpc/control/task_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -11,14 +11,14 @@
 
 #include "ballbot_fixture.h"
 
-namespace aimpc::sim {
+namespace aimpc::control {
 namespace {
 
 using testing::PlanningModel;
 
 struct TaskWorld {
   PlanningModel p;
-  Scenario s;
+  TaskSettings s;
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(p.robot.nx());
   Eigen::Vector3d ee0{0.4, 0.0, 0.9};
   Eigen::Vector4d quat0{1.0, 0.0, 0.0, 0.0};
@@ -161,4 +161,4 @@ TEST(TaskReference, FillWritesKnotsEveryFiftyMilliseconds) {
 }
 
 }  // namespace
-}  // namespace aimpc::sim
+}  // namespace aimpc::control

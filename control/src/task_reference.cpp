@@ -1,9 +1,9 @@
-#include "aimpc/sim/task_reference.h"
+#include "aimpc/control/task_reference.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace aimpc::sim {
+namespace aimpc::control {
 namespace {
 
 // Quintic rest-to-rest blend s(tau), tau in [0, 1], and its derivative ds/dtau.
@@ -24,7 +24,7 @@ void sampleProfile(const std::optional<tasks::TimeOptimalProfile>& p, double t, 
 
 }  // namespace
 
-TaskReference::TaskReference(const Scenario& s, const model::RobotModel& m,
+TaskReference::TaskReference(const TaskSettings& s, const model::RobotModel& m,
                              const Eigen::VectorXd& x0, const Eigen::Vector3d& ee0,
                              const Eigen::Vector4d& ee_quat0, const tasks::DoorTask* door)
     : s_(s), m_(m), x0_(x0), ee0_(ee0), quat0_(ee_quat0), door_(door) {
@@ -42,6 +42,8 @@ void TaskReference::doorAngle(double t, double& th, double& thd, double& thdd) c
 
 void TaskReference::state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
   x = x0_;
+  if (!m_.hasOmniwheels()) return;  // a fixed base: the arm holds its start, the EE cost moves it
+  t = std::min(t, frozen_);
   const auto& w = m_.omniwheels();
   const int nv = m_.nv();
   x[w.dof_pitch] = 0.0;
@@ -75,6 +77,7 @@ void TaskReference::state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
 }
 
 Eigen::Vector3d TaskReference::eePosition(double t) const {
+  t = std::min(t, frozen_);
   if (s_.task == TaskType::kDoor) {
     if (!door_->started() || t < 0.0) return ee0_;
     double th, thd, thdd;
@@ -104,9 +107,28 @@ Eigen::Vector3d TaskReference::eePosition(double t) const {
 }
 
 void TaskReference::rebaseBall(const Eigen::Vector2d& ball) {
+  if (!m_.hasOmniwheels()) return;
   const auto& w = m_.omniwheels();
   x0_[w.dof_x] = ball.x();
   x0_[w.dof_y] = ball.y();
+}
+
+bool TaskReference::motionDone(double t) const {
+  switch (s_.task) {
+    case TaskType::kBalance:
+      return true;
+    case TaskType::kDrive:
+      return t >= s_.move_time;
+    case TaskType::kReach:
+      return t >= s_.reach_start + s_.reach_period;
+    case TaskType::kPush:
+      return push_ && t >= push_->duration();
+    case TaskType::kLift:
+      return lift_ && t >= s_.lift_start + lift_->duration();
+    case TaskType::kDoor:
+      return door_->started() && door_->remainingTime() <= 0.0;
+  }
+  return false;
 }
 
 bool TaskReference::reaching(double t) const {
@@ -160,4 +182,4 @@ void TaskReference::fill(double t, double offset, double span, ocp::Reference& r
   ref.setPose(times_, positions_, quats_);
 }
 
-}  // namespace aimpc::sim
+}  // namespace aimpc::control

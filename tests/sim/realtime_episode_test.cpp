@@ -1,4 +1,4 @@
-// Real-time mode (sim/closed_loop.h): the MPC in its own thread against the wall clock, with an
+// Real-time mode (sim/episode.h): the MPC in its own thread against the wall clock, with an
 // interaction controller whose environment terms travel with each observation to the MPC
 // thread. The push with MIAC tracks about as in sync mode (1.1 mm RMSE there, PD 8.3 mm); had
 // the terms not reached the MPC, it would track like the robot alone. Runs alone (RUN_SERIAL):
@@ -11,7 +11,8 @@
 #include "aimpc/config/controller_settings.h"
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
-#include "aimpc/sim/closed_loop.h"
+#include "aimpc/sim/episode.h"
+#include "aimpc/sim/recorder.h"
 
 namespace aimpc::sim {
 namespace {
@@ -26,7 +27,7 @@ TEST(RealTime, MiacPushTracksWithTheEnvironmentTermsInTheMpcThread) {
   const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("miac"));
   o.controller = config::readController(doc.root(), 0.001);
   std::ostringstream log, timing;
-  const RunSummary r = runClosedLoop(o, log, timing);
+  const RunSummary r = runEpisode(o, log, timing);
   std::cout << summaryJson(o, r);
   ASSERT_TRUE(r.succeeded()) << r.fault;
   EXPECT_LT(r.max_tilt_deg, 10.0);

@@ -1,0 +1,50 @@
+// The controller's explicit mode (issue 10), one per control tick and in every log row:
+//
+//   balance --(task time 0, task without grasp)--> approach --(motion done)--> hold
+//   balance --(task time 0, task that grasps)--> grasp --(next tick)--> interact
+//                                                 interact --(motion done)--> hold
+//   any mode but stop --abort()--> release (one tick: the gripper opens) --> stop
+//
+//   balance   settling at the start state, before the task clock starts (settle_time);
+//   approach  a task without contact moves (drive, reach);
+//   grasp     the tick the gripper closes (the task's references start at the measured pose);
+//   interact  holding the object, the interaction controller feeding the MPC model;
+//   hold      the task's motion is done; references held (the object stays grasped);
+//   release   the gripper opens and the interaction terms are cleared (after an abort);
+//   stop      balance in place with the references frozen; nothing leaves this mode.
+// The transitions are taken by WholeBodyController::update; abort() is the safety supervisor's
+// (or the user's) way out. No allocation.
+#pragma once
+
+namespace aimpc::control {
+
+enum class Mode { kBalance, kApproach, kGrasp, kInteract, kHold, kRelease, kStop };
+
+const char* toString(Mode mode);
+
+class ModeMachine {
+ public:
+  Mode mode() const { return mode_; }
+  // One tick at task time tau [s] (negative while settling). grasps: the task grasps an
+  // object at its start; motion_done: the task's motion has ended. Returns the mode of the tick.
+  Mode step(double tau, bool grasps, bool motion_done);
+  // Leave the task: release (when an object may be held) then stop.
+  void abort();
+  bool aborted() const { return aborted_; }
+  // Whether the gripper is closed in the current mode.
+  bool grasping() const {
+    return mode_ == Mode::kGrasp || mode_ == Mode::kInteract ||
+           (mode_ == Mode::kHold && grasped_);
+  }
+  // Whether the task clock and its references run (approach, grasp, interact, hold).
+  bool taskActive() const {
+    return mode_ == Mode::kApproach || mode_ == Mode::kGrasp || mode_ == Mode::kInteract ||
+           mode_ == Mode::kHold;
+  }
+
+ private:
+  Mode mode_ = Mode::kBalance;
+  bool grasped_ = false, aborted_ = false;
+};
+
+}  // namespace aimpc::control

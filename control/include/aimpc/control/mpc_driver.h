@@ -1,0 +1,68 @@
+// The MPC behind one interface for both ways of running it (issue 10; DESIGN.md section 6):
+//   synchronous: update() solves at once on the caller's clock; the new policy takes effect
+//     `latency` [s] later (policy(t) swaps it in); bit-reproducible;
+//   real time:   update() posts the observation to the MPC thread (mpc/mpc_thread.h) and
+//     returns; policy() is the newest the thread published (lock-free).
+// Model parameters that change between updates travel with each observation as one vector and
+// are handed to `setter` right before the update that uses them (in the caller's thread when
+// synchronous, in the MPC thread in real time), so the problem is never touched by two threads.
+// No allocation per update after the first one.
+#pragma once
+
+#include <chrono>
+#include <memory>
+
+#include "aimpc/mpc/mpc.h"
+#include "aimpc/mpc/mpc_thread.h"
+
+namespace aimpc::control {
+
+// The last synchronous update, for logs (timing.csv) and statistics.
+struct MpcUpdateInfo {
+  bool valid = false;
+  double time = 0.0;      // [s] observation time
+  double solve_ms = 0.0;  // [ms] wall time of the update
+  solver::SlqStatus status = solver::SlqStatus::kConverged;
+  int iterations = 0;
+  double cost = 0.0;
+  bool published = false, restarted = false;
+};
+
+struct MpcStatistics {
+  long updates = 0, failures = 0, restarts = 0, overruns = 0;
+  double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;  // real time only
+};
+
+class MpcDriver {
+ public:
+  using ParameterSetter = mpc::MpcThread::ParameterSetter;
+  // The problem must outlive the driver. period [s]: the intended MPC period (overruns);
+  // latency [s]: synchronous solve-to-apply delay.
+  MpcDriver(const ocp::OptimalControlProblem& problem, const mpc::MpcSettings& settings,
+            const ocp::Reference& initial_reference, double period, double latency, bool realtime,
+            ParameterSetter setter, int parameter_size);
+
+  // One MPC update for the observation (t, x) with the references and model parameters.
+  void update(double t, ocp::ConstVectorRef x, const ocp::Reference& ref,
+              ocp::ConstVectorRef parameters);
+  // Blocks until the first real-time update is done (no-op when synchronous).
+  void waitForFirstUpdate();
+  // The policy in force at time t.
+  const mpc::Policy& policy(double t);
+
+  bool realtime() const { return thread_ != nullptr; }
+  const MpcUpdateInfo& lastUpdate() const { return last_; }
+  MpcStatistics statistics() const;
+
+ private:
+  std::unique_ptr<mpc::Mpc> sync_;
+  std::unique_ptr<mpc::MpcThread> thread_;
+  ParameterSetter setter_;
+  double period_, latency_;
+  mpc::Policy active_, pending_;
+  double pending_from_ = -1.0;
+  MpcUpdateInfo last_;
+  long overruns_ = 0;
+};
+
+}  // namespace aimpc::control

@@ -1,0 +1,83 @@
+// What the controller is asked to do (issue 10): the robot-side part of a scenario, everything a
+// real robot's controller would be configured with. The simulator's part (the truth scene, its
+// overrides, payloads, disturbances, profile mismatch, the fall criterion of the metrics) is
+// sim::Scenario, which extends this. Loaded from YAML by aimpc::config::readScenario
+// (config/scenarios/*.yaml document every key with its unit).
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+
+namespace aimpc::control {
+
+enum class TaskType { kBalance, kDrive, kReach, kPush, kDoor, kLift };
+
+const char* toString(TaskType t);
+// Tasks whose gripper grasps an object when the task starts (push, door, lift).
+bool graspsAtStart(TaskType t);
+
+struct TaskSettings {
+  TaskType task = TaskType::kBalance;
+  double duration = 20.0;  // [s] task time (after the settle phase)
+  // The nominal start configuration: planning dof name -> value [rad or m]. Dofs not named
+  // are 0. The robot description's initial pose, with the scenario's `initial:` on top.
+  std::map<std::string, double> initial_pose;
+  // drive: the base moves from the origin to `goal` along a quintic in `move_time`
+  Eigen::Vector2d goal{1.0, 0.0};  // [m] world x, y
+  double move_time = 4.0;          // [s]
+  // reach: the grasp point moves by `reach_offset` (world) and back along a straight line,
+  // out in reach_period / 2 and back in reach_period / 2, starting at reach_start
+  Eigen::Vector3d reach_offset{0.3, 0.0, 0.0};   // [m]
+  double reach_period = 6.0, reach_start = 1.0;  // [s]
+  double ee_position_weight = 1.0e5;             // [1/m^2]
+  double ee_orientation_weight = 50.0;           // [-]
+  // push: the grasp point moves `push_distance` along interaction_direction on a rest-to-rest
+  // time-optimal (bang-coast-bang) profile with |v| <= push_max_velocity and
+  // |a| <= push_max_acceleration
+  double push_distance = 0.5;                                    // [m]
+  double push_max_velocity = 0.15, push_max_acceleration = 0.3;  // [m/s], [m/s^2]
+  // door (paper V.B): the gripper grasps the handle when the task starts and opens the door to
+  // door_target_deg. The door-angle reference comes from the time-optimal profile
+  // (|thetadot| <= door_max_rate, |thetaddot| <= door_max_acceleration) re-planned every tick;
+  // the door EKF (tasks/door_ekf.h) estimates hinge, radius and angle from the measured grasp
+  // point, starting from the nominal radius, with the grasp-point measurement noise
+  // door_measurement_std; the grasp-point reference lies on the estimated arc and v is its
+  // tangent. door_ball_arc: the ball follows the handle's arc shifted by the start offset, so
+  // that the base passes the frame (the paper's heavy door).
+  double door_target_deg = 70.0;                              // [deg]
+  double door_max_rate = 0.25, door_max_acceleration = 0.25;  // [rad/s], [rad/s^2]
+  double door_nominal_radius = 0.75;                          // [m] the EKF's prior
+  double door_measurement_std = 1.2e-3;  // [m] grasp-point noise the EKF assumes
+  bool door_ball_arc = true;
+  double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
+  // lift (paper V.C): the payload is grasped when the task starts; from lift_start on the
+  // grasp point rises lift_height on a time-optimal rest-to-rest profile (|v| <=
+  // lift_max_velocity, |a| <= lift_max_acceleration) and is held there.
+  double lift_height = 0.3, lift_start = 1.0;                   // [m], [s] task time
+  double lift_max_velocity = 0.1, lift_max_acceleration = 0.2;  // [m/s], [m/s^2]
+  // loop
+  double mpc_period = 0.005;  // [s] between MPC updates (a multiple of the control period)
+  double mpc_latency = 0.0;   // [s] solve-to-apply delay (synchronous mode)
+  // Model-offset compensation: a momentum observer on the commanded torques estimates the
+  // generalized force the planning model misses (mass / COM errors) and the MPC adds it to its
+  // dynamics; the bandwidth of the observer and of a second low-pass [1/s], 0 = off. Frozen
+  // once an interaction starts.
+  double offset_observer_gain = 0.0;
+  // The controller balances at its start state for settle_time [s] (as a real robot is
+  // switched on before it is given a task); the task clock starts after it. 0 = none.
+  double settle_time = 0.0;
+  // Interaction (with an interaction controller): the manipulation direction v (world,
+  // normalized) along which the 1-D environment is modelled.
+  Eigen::Vector3d interaction_direction = Eigen::Vector3d::UnitZ();
+  // The mechanism holding a grasped handle on its path across v (a rail, a door hinge), as the
+  // MPC model's guide (model/environment_dynamics.h): a heavy, stiff, damped point across v.
+  // Task structure, not an estimate: the same for every controller. 0 = a free object.
+  double guide_mass = 0.0;       // [kg]
+  double guide_stiffness = 0.0;  // [N/m]
+  double guide_damping = 0.0;    // [N s/m]
+  // Momentum observer on the MEASURED torques for the end-effector force estimate [1/s].
+  double force_observer_gain = 50.0;
+};
+
+}  // namespace aimpc::control

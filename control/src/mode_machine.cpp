@@ -1,0 +1,58 @@
+#include "aimpc/control/mode_machine.h"
+
+namespace aimpc::control {
+
+const char* toString(Mode mode) {
+  switch (mode) {
+    case Mode::kBalance:
+      return "balance";
+    case Mode::kApproach:
+      return "approach";
+    case Mode::kGrasp:
+      return "grasp";
+    case Mode::kInteract:
+      return "interact";
+    case Mode::kHold:
+      return "hold";
+    case Mode::kRelease:
+      return "release";
+    case Mode::kStop:
+      return "stop";
+  }
+  return "unknown";
+}
+
+Mode ModeMachine::step(double tau, bool grasps, bool motion_done) {
+  switch (mode_) {
+    case Mode::kBalance:
+      if (tau >= -1e-12) {
+        mode_ = grasps ? Mode::kGrasp : Mode::kApproach;
+        grasped_ = grasps;
+      }
+      break;
+    case Mode::kGrasp:
+      mode_ = Mode::kInteract;
+      break;
+    case Mode::kApproach:
+    case Mode::kInteract:
+      if (motion_done) mode_ = Mode::kHold;
+      break;
+    case Mode::kHold:
+      break;
+    case Mode::kRelease:
+      mode_ = Mode::kStop;
+      grasped_ = false;
+      break;
+    case Mode::kStop:
+      break;
+  }
+  return mode_;
+}
+
+void ModeMachine::abort() {
+  aborted_ = true;
+  if (mode_ == Mode::kStop || mode_ == Mode::kRelease) return;
+  mode_ = grasped_ ? Mode::kRelease : Mode::kStop;
+}
+
+}  // namespace aimpc::control

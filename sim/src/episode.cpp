@@ -1,0 +1,126 @@
+#include "aimpc/sim/episode.h"
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include "aimpc/sim/episode_metrics.h"
+#include "aimpc/sim/mujoco_handle.h"
+#include "aimpc/sim/recorder.h"
+#include "aimpc/sim/robot_model_builder.h"
+#include "aimpc/sim/statistics.h"
+#include "aimpc/sim/world.h"
+
+namespace aimpc::sim {
+
+control::ControllerConfig controllerConfig(const RunOptions& o) {
+  control::ControllerConfig c;
+  const std::string planning =
+      o.robot.planning_model.empty() ? planningModelPath() : o.robot.planning_model;
+  const MjModelPtr mj = loadModel(planning);
+  RobotModelOptions options;
+  options.frames = {o.robot.grasp_frame};
+  c.robot = std::make_shared<const model::RobotModel>(buildRobotModel(mj.get(), options));
+  c.grasp_frame = o.robot.grasp_frame;
+  c.task = o.scenario;  // the robot-side part of the scenario
+  c.task.initial_pose = o.robot.initial_pose;
+  for (const auto& [name, value] : o.scenario.initial_pose)
+    c.task.initial_pose[name] = value;
+  c.mpc = o.mpc;
+  c.interaction = o.controller;
+  c.realtime = o.realtime;
+  return c;
+}
+
+RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timing) {
+  using Clock = std::chrono::steady_clock;
+  const Scenario& sc = o.scenario;
+  control::ControllerConfig config = controllerConfig(o);
+  const model::RobotModel& robot = *config.robot;
+  RobotSpec spec = o.robot;
+  if (!o.truth_model.empty()) spec.truth_model = o.truth_model;
+  Scenario world_scenario = sc;
+  if (!o.truth_model.empty()) world_scenario.scene.clear();
+  World world(world_scenario, o.profile, spec, robot,
+              control::initialState(robot, config.task), o.seed);
+  config.control_period = world.timestep();
+  control::WholeBodyController controller(config);
+  EpisodeMetrics metrics(sc, robot, config.grasp_frame);
+  Recorder recorder(robot, o.realtime, log, timing);
+  recorder.writeHeaders();
+
+  const double dt = world.timestep();
+  const int log_every = std::max(1, static_cast<int>(std::lround(sc.log_period / dt)));
+  const long steps = std::lround((sc.settle_time + sc.duration) / dt);
+  RunSummary r;
+  std::vector<double> solve_ms;
+  solve_ms.reserve(steps * dt / sc.mpc_period + 2);
+  const auto wall_start = Clock::now();
+  for (long step = 0; step <= steps; ++step) {
+    const double t = step * dt, tau = t - sc.settle_time;
+    const Eigen::VectorXd& x = world.truthState();
+    const double tilt = metrics.observeTruth(tau, x, world);
+    r.sim_time = t;
+    if (tilt > sc.fall_tilt_deg) {
+      r.fell = true;
+      r.fault = fmt::format("fell over at t = {:.3f} s (tilt {:.1f} deg)", t, tilt);
+    }
+    if (step == steps || r.fell) break;
+
+    const control::Command& command = controller.update(t, world.sense());
+    if (command.status == control::CommandStatus::kNonFinite) {
+      r.fault = fmt::format("non-finite control at t = {:.3f} s", t);
+      break;
+    }
+    if (controller.diagnostics().mpc_updated && !o.realtime) {
+      recorder.timingRow(controller.lastMpcUpdate());
+      solve_ms.push_back(controller.lastMpcUpdate().solve_ms);
+    }
+    world.act(command, tau);
+    metrics.observeTick(tau, controller.diagnostics(), x, world);
+    if (const std::string c = world.hasDoor() ? world.frameContact() : ""; !c.empty()) {
+      r.frame_contact = true;
+      r.fault = fmt::format("touched the door frame at t = {:.3f} s ({})", t, c);
+      break;
+    }
+    r.ee_force_applied = world.disturbance();
+    if (step % log_every == 0) {
+      const Eigen::Vector3d grasp_force = world.graspForce();
+      if (world.grasped()) metrics.observeGraspForce(tau, grasp_force);
+      recorder.logRow(t, x, metrics.eeTrue(), tilt, metrics.doorTrueDeg(), grasp_force, world,
+                      controller);
+    }
+    if (const std::string fault = world.step(); !fault.empty()) {
+      r.sim_warnings.push_back(fault.substr(std::string("MuJoCo warning ").size()));
+      r.fault = fault;
+      break;
+    }
+    if (o.realtime)
+      std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(t + dt)));
+  }
+  r.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  r.real_time_factor = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
+  const control::MpcStatistics st = controller.mpcStatistics();
+  r.mpc_updates = st.updates;
+  r.mpc_failures = st.failures;
+  r.mpc_restarts = st.restarts;
+  r.overruns = st.overruns;
+  if (o.realtime) {
+    r.solve_ms_p50 = st.solve_ms_p50;
+    r.solve_ms_p99 = st.solve_ms_p99;
+    r.solve_ms_max = st.solve_ms_max;
+  } else {
+    r.solve_ms_p50 = percentile(solve_ms, 0.5);
+    r.solve_ms_p99 = percentile(solve_ms, 0.99);
+    r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  }
+  r.final_mode = control::toString(controller.mode());
+  metrics.finish(world.truthState(), r);
+  r.environment = controller.diagnostics().environment;
+  recorder.flush();
+  return r;
+}
+
+}  // namespace aimpc::sim

@@ -1,0 +1,3 @@
+aimpc_add_test(control_state_estimator_test SOURCES state_estimator_test.cpp
+  LIBS aimpc::control aimpc::sim)
+aimpc_add_test(control_task_reference_test SOURCES task_reference_test.cpp LIBS aimpc::control aimpc::sim)
