@@ -23,6 +23,13 @@ const char* toString(Mode mode) {
 }
 
 Mode ModeMachine::step(double tau, bool grasps, bool motion_done) {
+  if (abort_pending_) {
+    abort_pending_ = false;
+    if (mode_ != Mode::kStop && mode_ != Mode::kRelease) {
+      mode_ = grasped_ ? Mode::kRelease : Mode::kStop;
+      return mode_;
+    }
+  }
   switch (mode_) {
     case Mode::kBalance:
       if (tau >= -1e-12) {
@@ -51,8 +58,7 @@ Mode ModeMachine::step(double tau, bool grasps, bool motion_done) {
 
 void ModeMachine::abort() {
   aborted_ = true;
-  if (mode_ == Mode::kStop || mode_ == Mode::kRelease) return;
-  mode_ = grasped_ ? Mode::kRelease : Mode::kStop;
+  abort_pending_ = true;
 }
 
 }  // namespace aimpc::control

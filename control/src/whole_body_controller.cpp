@@ -243,7 +243,8 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
     config_.interaction->update(dt, it, im, diag_.environment);
     diag_.terms = config_.interaction->terms();
   }
-  if (mode == Mode::kRelease) {  // let go: the MPC plans with the robot alone (rate-limited)
+  if (mode == Mode::kRelease || mode == Mode::kStop) {  // let go: the MPC plans with the robot
+                                                         // alone (rate-limited)
     const int frame = diag_.environment.frame;
     diag_.environment = model::EnvironmentParameters{};
     diag_.environment.frame = frame;

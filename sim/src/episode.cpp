@@ -14,29 +14,32 @@
 
 namespace aimpc::sim {
 
-control::ControllerConfig controllerConfig(const RunOptions& o) {
+control::ControllerConfig controllerConfig(
+    const Scenario& scenario, const RobotSpec& robot, const mpc::MpcSettings& mpc,
+    std::shared_ptr<interaction::InteractionController> interaction, bool realtime) {
   control::ControllerConfig c;
   const std::string planning =
-      o.robot.planning_model.empty() ? planningModelPath() : o.robot.planning_model;
+      robot.planning_model.empty() ? planningModelPath() : robot.planning_model;
   const MjModelPtr mj = loadModel(planning);
   RobotModelOptions options;
-  options.frames = {o.robot.grasp_frame};
+  options.frames = {robot.grasp_frame};
   c.robot = std::make_shared<const model::RobotModel>(buildRobotModel(mj.get(), options));
-  c.grasp_frame = o.robot.grasp_frame;
-  c.task = o.scenario;  // the robot-side part of the scenario
-  c.task.initial_pose = o.robot.initial_pose;
-  for (const auto& [name, value] : o.scenario.initial_pose)
+  c.grasp_frame = robot.grasp_frame;
+  c.task = scenario;  // the robot-side part of the scenario
+  c.task.initial_pose = robot.initial_pose;
+  for (const auto& [name, value] : scenario.initial_pose)
     c.task.initial_pose[name] = value;
-  c.mpc = o.mpc;
-  c.interaction = o.controller;
-  c.realtime = o.realtime;
+  c.mpc = mpc;
+  c.interaction = std::move(interaction);
+  c.realtime = realtime;
   return c;
 }
 
 RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timing) {
   using Clock = std::chrono::steady_clock;
   const Scenario& sc = o.scenario;
-  control::ControllerConfig config = controllerConfig(o);
+  control::ControllerConfig config =
+      controllerConfig(sc, o.robot, o.mpc, o.controller, o.realtime);
   const model::RobotModel& robot = *config.robot;
   RobotSpec spec = o.robot;
   if (!o.truth_model.empty()) spec.truth_model = o.truth_model;

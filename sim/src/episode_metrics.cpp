@@ -44,7 +44,7 @@ void EpisodeMetrics::observeTick(double tau, const control::ControllerDiagnostic
     ++ee_n_;
     r_.ee_max_error = std::max(r_.ee_max_error, e);
   }
-  if (planning_.hasOmniwheels()) {
+  if (planning_.hasOmniwheels() && tau >= -1e-12) {
     const auto& w = planning_.omniwheels();
     const int nv = planning_.nv();
     const Eigen::Vector2d e(diag.x[w.dof_x] - xt[w.dof_x], diag.x[w.dof_y] - xt[w.dof_y]);

@@ -22,6 +22,14 @@ int requireId(const mjModel* m, mjtObj type, const std::string& name, const char
 
 }  // namespace
 
+void connectAtCurrentPose(mjModel* m, const mjData* d, int eq, int site) {
+  const int b2 = m->eq_obj2id[eq];
+  const Eigen::Map<const Eigen::Vector3d> pg(d->site_xpos + 3 * site), pb(d->xpos + 3 * b2);
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat + 9 * b2);
+  Eigen::Map<Eigen::Vector3d>(m->eq_data + mjNEQDATA * eq + 3) = rb.transpose() * (pg - pb);
+  m->eq_active[eq] = 1;
+}
+
 World::World(const Scenario& scenario, const SimProfile& profile, const RobotSpec& robot,
              const model::RobotModel& planning, const Eigen::VectorXd& x_start, unsigned seed)
     : scenario_(scenario), planning_(planning), model_(loadModel(truthPath(scenario, robot))) {
@@ -86,16 +94,10 @@ void World::setGrasp(bool on) {
     payload_pending_ = false;
   }
   if (grasp_eq_ < 0) return;
-  if (on) {  // connect the grasp point where it is now
-    const mjData* d = data_.get();
-    const int b2 = m->eq_obj2id[grasp_eq_];
-    const Eigen::Map<const Eigen::Vector3d> pg(d->site_xpos + 3 * grasp_site_),
-        pb(d->xpos + 3 * b2);
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rb(d->xmat + 9 * b2);
-    Eigen::Map<Eigen::Vector3d>(m->eq_data + mjNEQDATA * grasp_eq_ + 3) =
-        rb.transpose() * (pg - pb);
-  }
-  m->eq_active[grasp_eq_] = on ? 1 : 0;
+  if (on)
+    connectAtCurrentPose(m, data_.get(), grasp_eq_, grasp_site_);
+  else
+    m->eq_active[grasp_eq_] = 0;
 }
 
 const control::SensorReadings& World::sense() {

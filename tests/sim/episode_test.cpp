@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "aimpc/config/controller_settings.h"
 #include "aimpc/config/mpc_settings.h"
+#include "aimpc/config/robot_spec.h"
 #include "aimpc/config/scenario.h"
 
 namespace aimpc::sim {
@@ -241,6 +243,70 @@ TEST(Lift, MracHoldsTheUnknownPayloadWherePdSags) {
   EXPECT_GT(std::abs(pd.lift_final_error), 3.0 * std::abs(mrac.lift_final_error));
   EXPECT_LT(mrac.lift_rmse, 0.01);
   EXPECT_GT(mrac.lift_rmse, 0.0);
+}
+
+}  // namespace
+}  // namespace aimpc::sim
+
+namespace aimpc::sim {
+namespace {
+
+// The second robot (models/robots/arm4.yaml, a fixed-base 4-joint arm): the same controller
+// and scenarios format, another robot description. Its reach tracks the line; its push moves
+// the unknown cart 0.15 m with PD, MIAC and MRAC, and MIAC identifies the cart (2 kg, 10 N s/m).
+RunOptions arm4(const std::string& scenario, const std::string& controller) {
+  RunOptions o = options(scenario, "sim");
+  o.robot = config::loadRobotSpec(o.scenario.robot);
+  if (controller != "none")
+    o.controller =
+        config::readController(config::loadYamlFile(config::controllerPath(controller)).root(),
+                               0.001);
+  return o;
+}
+
+TEST(Arm4, ReachTracksTheLine) {
+  const RunOptions o = arm4("arm4_reach", "none");
+  ASSERT_EQ(o.robot.name, "arm4");
+  const RunSummary r = run(o);
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_EQ(r.max_tilt_deg, 0.0) << "no base, no tilt";
+  EXPECT_GT(r.ee_rmse, 0.0);
+  EXPECT_LT(r.ee_rmse, 0.015);
+  EXPECT_EQ(r.final_mode, "hold");
+}
+
+TEST(Arm4, PushMovesTheCartWithEveryController) {
+  for (const char* c : {"pd", "miac", "mrac"}) {
+    RunOptions o = arm4("arm4_push", c);
+    std::ostringstream log, timing;
+    const RunSummary r = runEpisode(o, log, timing);
+    ASSERT_TRUE(r.succeeded()) << c << ": " << r.fault;
+    EXPECT_GT(r.ee_rmse, 0.0) << c;
+    EXPECT_LT(r.ee_rmse, 0.015) << c;
+    EXPECT_GT(r.grasp_force_mean, 1.0) << c << ": the grasp pushed the cart";
+    if (std::string(c) == "miac") {
+      EXPECT_GT(r.environment.damping, 5.0);
+      EXPECT_LT(r.environment.damping, 20.0);
+      EXPECT_GT(r.environment.mass, 1.0);
+      EXPECT_LT(r.environment.mass, 4.0);
+    }
+  }
+}
+
+// Every log row carries the controller's mode: a push goes balance -> grasp -> interact.
+TEST(EpisodeLog, EveryRowCarriesTheControllersMode) {
+  RunOptions o = arm4("arm4_push", "mrac");
+  o.scenario.duration = 0.5;
+  std::ostringstream log, timing;
+  ASSERT_TRUE(runEpisode(o, log, timing).succeeded());
+  std::istringstream in(log.str());
+  std::string header, line;
+  std::getline(in, header);
+  ASSERT_EQ(header.substr(header.rfind(',') + 1), "mode");
+  std::set<std::string> modes;
+  while (std::getline(in, line))
+    modes.insert(line.substr(line.rfind(',') + 1));
+  EXPECT_EQ(modes, (std::set<std::string>{"balance", "grasp", "interact"}));
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 //   balance --(task time 0, task without grasp)--> approach --(motion done)--> hold
 //   balance --(task time 0, task that grasps)--> grasp --(next tick)--> interact
 //                                                 interact --(motion done)--> hold
-//   any mode but stop --abort()--> release (one tick: the gripper opens) --> stop
+//   any mode but stop --abort(), at the next tick--> release (one tick: the gripper opens)
+//                                                     --> stop
 //
 //   balance   settling at the start state, before the task clock starts (settle_time);
 //   approach  a task without contact moves (drive, reach);
@@ -28,7 +29,8 @@ class ModeMachine {
   // One tick at task time tau [s] (negative while settling). grasps: the task grasps an
   // object at its start; motion_done: the task's motion has ended. Returns the mode of the tick.
   Mode step(double tau, bool grasps, bool motion_done);
-  // Leave the task: release (when an object may be held) then stop.
+  // Leave the task from the next step() on: release (one tick, when an object is held), then
+  // stop.
   void abort();
   bool aborted() const { return aborted_; }
   // Whether the gripper is closed in the current mode.
@@ -44,7 +46,7 @@ class ModeMachine {
 
  private:
   Mode mode_ = Mode::kBalance;
-  bool grasped_ = false, aborted_ = false;
+  bool grasped_ = false, aborted_ = false, abort_pending_ = false;
 };
 
 }  // namespace aimpc::control

@@ -100,7 +100,7 @@ class WholeBodyController {
 
   // One control tick at time t [s] (t = 0 at the first call, then control_period apart).
   const Command& update(double t, const SensorReadings& readings);
-  // Leave the task at once: release the grasp, then stop (mode_machine.h).
+  // Leave the task from the next tick on: release the grasp, then stop (mode_machine.h).
   void abort() { modes_.abort(); }
 
   // The nominal start state (the initial pose; base upright unless the pose tilts it).

@@ -58,7 +58,7 @@ struct RunSummary {
   double overshoot = 0.0;                    // drive: largest travel beyond the goal along the path
   double ee_rmse = 0.0, ee_max_error = 0.0;  // reach: grasp point vs its reference line
   // The controller's state estimate against the truth: largest ball position and velocity
-  // error [m, m/s] over the run (0 for a fixed base).
+  // error [m, m/s] over the task (0 for a fixed base).
   double estimate_ball_error = 0.0, estimate_ball_rate_error = 0.0;
   // End-effector force ON the robot from the momentum observer (measured torques) and the
   // augmented Jacobian, mean over the last second, and the force the truth world applied [N].
@@ -79,9 +79,13 @@ struct RunSummary {
   bool succeeded() const { return !fell && !frame_contact && fault.empty(); }
 };
 
-// The controller's configuration for the options' scenario (robot built from the robot
-// description's planning model).
-control::ControllerConfig controllerConfig(const RunOptions& options);
+// The controller's configuration for a scenario on a robot: the planning model of the robot
+// description built into a RobotModel, the task of the scenario with the robot's initial pose
+// under the scenario's `initial:`. control_period is left at its default (set it to the world's
+// timestep). Throws MujocoError for an unusable planning model.
+control::ControllerConfig controllerConfig(
+    const Scenario& scenario, const RobotSpec& robot, const mpc::MpcSettings& mpc,
+    std::shared_ptr<interaction::InteractionController> interaction, bool realtime = false);
 
 // Runs the scenario. log: CSV rows every log_period (time first); timing: one CSV row per
 // synchronous MPC update with its wall time (kept out of log so that log is reproducible).

@@ -32,6 +32,11 @@
 
 namespace aimpc::sim {
 
+// Activates the connect equality `eq` (body1 = the gripper) at the current poses: its anchor on
+// body2 is set where the grasp site `site` is now, so the grasp holds without a jerk. Needs the
+// positions of mj_kinematics (after mj_forward or mj_step).
+void connectAtCurrentPose(mjModel* m, const mjData* d, int eq, int site);
+
 class World {
  public:
   // planning: the controller's model (its dofs name the truth joints). x_start: the planning
