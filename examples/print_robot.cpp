@@ -21,14 +21,14 @@ int main(int argc, char** argv) {
     for (int i = 0; i < robot.nv(); ++i) {
       const model::DofDescription& d = robot.dof(i);
       const char* type = d.type == model::JointType::kRevolute ? "revolute" : "prismatic";
-      std::printf("  %2d %-14s %-9s parent %2d  mass %7.3f kg\n", i, d.name.c_str(), type,
+      std::printf("  %2d %-16s %-9s parent %2d  mass %7.3f kg\n", i, d.name.c_str(), type,
                   d.parent, d.mass);
     }
     std::printf("inputs (%d):\n", robot.nu());
     for (int k = 0; k < robot.nu(); ++k) {
       const model::InputDescription& u = robot.input(k);
       const char* kind = u.kind == model::InputKind::kWheel ? "wheel" : "joint";
-      std::printf("  %2d %-14s %-5s |u| <= %6.2f N m\n", k, u.name.c_str(), kind, u.limit);
+      std::printf("  %2d %-22s %-5s |u| <= %6.2f N m\n", k, u.name.c_str(), kind, u.limit);
     }
     std::printf("total mass: %.3f kg\n", robot.totalMass());
     return 0;

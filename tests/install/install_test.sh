@@ -82,11 +82,29 @@ grep -qE "^aimpc_DIR:[A-Z]+=$cmake_dir\$" "$tmp/examples/CMakeCache.txt" ||
 run "$tmp/build.log" cmake --build "$tmp/examples" -j2 --config "$config"
 
 step "print_robot (no AIMPC_* variable, in $work)"
-run "$tmp/print_robot.log" "$tmp/examples/print_robot"
+if compgen -G "$prefix/lib*/libaimpc_sim.so*" >/dev/null || compgen -G "$prefix/lib*/*/libaimpc_sim.so*" >/dev/null; then
+  run "$tmp/print_robot.log" "$tmp/examples/print_robot"
+else
+  # -DBUILD_SHARED_LIBS=OFF: the code is inside the example, outside the prefix, so only the
+  # variable can tell it where the data is (bin/aimpc still finds it from its own place).
+  echo "   static libraries: print_robot needs AIMPC_DATA_DIR"
+  run "$tmp/print_robot.log" env AIMPC_DATA_DIR="$prefix/share/aimpc" "$tmp/examples/print_robot"
+fi
 cat "$tmp/print_robot.log"
 grep -qF "model: $prefix/share/aimpc/models/planning/ballbot.xml" "$tmp/print_robot.log" ||
   fail "print_robot did not load the installed model"
 grep -q "total mass: [0-9]" "$tmp/print_robot.log" || fail "print_robot printed no total mass"
+
+step "open_door_mrac and arm4_push: the controller driven from the examples' own MuJoCo loops"
+data_env=()
+compgen -G "$prefix/lib*/libaimpc_sim.so*" >/dev/null || data_env=(AIMPC_DATA_DIR="$prefix/share/aimpc")
+run "$tmp/door.log" env "${data_env[@]}" "$tmp/examples/open_door_mrac"
+tail -n 1 "$tmp/door.log"
+grep -q "door opened to" "$tmp/door.log" || fail "open_door_mrac printed no result"
+for law in pd miac mrac; do
+  run "$tmp/arm4_$law.log" env "${data_env[@]}" "$tmp/examples/arm4_push" "$law"
+  cat "$tmp/arm4_$law.log"
+done
 
 step "AIMPC_MODELS_DIR and AIMPC_DATA_DIR override"
 if (cd "$work" && AIMPC_MODELS_DIR=$tmp/nowhere "$tmp/examples/print_robot") >"$tmp/env.log" 2>&1 ||
