@@ -27,10 +27,10 @@ int main(int argc, char** argv) try {
   const sim::Scenario task =
       config::readScenario(config::loadYamlFile(config::scenarioPath("door_light")).root());
   const sim::RobotSpec robot = config::loadRobotSpec("ballbot");
-  const mpc::MpcSettings mpc = config::readMpcSettings(
-      config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
-  std::shared_ptr<interaction::InteractionController> mrac = config::readController(
-      config::loadYamlFile(config::controllerPath("mrac")).root(), 0.001);
+  const mpc::MpcSettings mpc =
+      config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
+  std::shared_ptr<interaction::InteractionController> mrac =
+      config::readController(config::loadYamlFile(config::controllerPath("mrac")).root(), 0.001);
   control::ControllerConfig config = sim::controllerConfig(task, robot, mpc, mrac);
 
   // 2. Our world: the door scene in MuJoCo, with the robot at the controller's start state.

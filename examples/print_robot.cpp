@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
     for (int i = 0; i < robot.nv(); ++i) {
       const model::DofDescription& d = robot.dof(i);
       const char* type = d.type == model::JointType::kRevolute ? "revolute" : "prismatic";
-      std::printf("  %2d %-16s %-9s parent %2d  mass %7.3f kg\n", i, d.name.c_str(), type,
-                  d.parent, d.mass);
+      std::printf("  %2d %-16s %-9s parent %2d  mass %7.3f kg\n", i, d.name.c_str(), type, d.parent,
+                  d.mass);
     }
     std::printf("inputs (%d):\n", robot.nu());
     for (int k = 0; k < robot.nu(); ++k) {

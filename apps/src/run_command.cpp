@@ -51,7 +51,8 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
   }
   effective = fmt::format(
       "# aimpc run: the configuration this run used, defaults applied\n"
-      "run:\n  scenario_file: \"{}\"\n  robot_file: \"{}\"\n  mpc_file: \"{}\"\n  profile: \"{}\"\n  mode: \"{}\"\n"
+      "run:\n  scenario_file: \"{}\"\n  robot_file: \"{}\"\n  mpc_file: \"{}\"\n  profile: "
+      "\"{}\"\n  mode: \"{}\"\n"
       "  seed: {}\n  duration: {}\nscenario:\n{}mpc:\n{}{}",
       scenario_file, run.robot.file, mpc_file, o.profile, o.mode, o.seed, run.scenario.duration,
       indent(config::effectiveYaml(sdoc)), indent(config::effectiveYaml(mdoc)), controller_yaml);

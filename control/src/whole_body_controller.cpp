@@ -56,9 +56,8 @@ ocp::RobotProblemSettings problemSettings(const model::RobotModel& robot, const 
   ocp::RobotProblemSettings weights = ocp::defaultRobotProblemSettings(robot);
   if (s.task == TaskType::kBalance || s.task == TaskType::kDrive) return weights;
   weights.end_effector_cost = true;
-  weights.end_effector_weights << s.ee_position_weight, s.ee_position_weight,
-      s.ee_position_weight, s.ee_orientation_weight, s.ee_orientation_weight,
-      s.ee_orientation_weight;
+  weights.end_effector_weights << s.ee_position_weight, s.ee_position_weight, s.ee_position_weight,
+      s.ee_orientation_weight, s.ee_orientation_weight, s.ee_orientation_weight;
   for (const int i : nonBaseJointDofs(robot)) {
     weights.state_weights[i] = 1.0;
     weights.terminal_weights[i] = 10.0;
@@ -98,10 +97,9 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
   const double ratio = s.mpc_period / config_.control_period;
   mpc_every_ = static_cast<int>(std::lround(ratio));
   if (mpc_every_ < 1 || std::abs(ratio - mpc_every_) > 1e-6 * ratio)
-    throw std::invalid_argument(
-        "controller: mpc_period " + std::to_string(s.mpc_period) +
-        " s is not a whole multiple of the control period " +
-        std::to_string(config_.control_period) + " s");
+    throw std::invalid_argument("controller: mpc_period " + std::to_string(s.mpc_period) +
+                                " s is not a whole multiple of the control period " +
+                                std::to_string(config_.control_period) + " s");
   n_base_ = robot_->hasOmniwheels() ? 5 : 0;
 
   // The grasp-point pose at the start state with the base upright: the task's first reference.
@@ -244,7 +242,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
     diag_.terms = config_.interaction->terms();
   }
   if (mode == Mode::kRelease || mode == Mode::kStop) {  // let go: the MPC plans with the robot
-                                                         // alone (rate-limited)
+                                                        // alone (rate-limited)
     const int frame = diag_.environment.frame;
     diag_.environment = model::EnvironmentParameters{};
     diag_.environment.frame = frame;
@@ -270,8 +268,10 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
     for (int k = 0; k < nu_; ++k)
       u[k] = std::clamp(u[k], -robot_->input(k).limit, robot_->input(k).limit);
   } else {
-    if (!policy.empty()) command_.status = CommandStatus::kNonFinite;
-    else if (command_.status == CommandStatus::kOk) command_.status = CommandStatus::kNoPolicy;
+    if (!policy.empty())
+      command_.status = CommandStatus::kNonFinite;
+    else if (command_.status == CommandStatus::kOk)
+      command_.status = CommandStatus::kNoPolicy;
     u.setZero();
   }
   last_torque_ = u;

@@ -43,8 +43,8 @@ BallbotTruthState::BallbotTruthState(const mjModel* m, const model::RobotModel& 
     ball_radius_ = w.ball_radius;
   }
   for (int i = 0; i < planning.nv(); ++i) {
-    if (planning.hasOmniwheels() && (i == w.dof_x || i == w.dof_y || i == w.dof_yaw ||
-                                     i == w.dof_pitch || i == w.dof_roll))
+    if (planning.hasOmniwheels() &&
+        (i == w.dof_x || i == w.dof_y || i == w.dof_yaw || i == w.dof_pitch || i == w.dof_roll))
       continue;
     const int j = mj_name2id(m, mjOBJ_JOINT, planning.dof(i).name.c_str());
     if (j < 0)

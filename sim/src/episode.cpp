@@ -38,15 +38,14 @@ control::ControllerConfig controllerConfig(
 RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timing) {
   using Clock = std::chrono::steady_clock;
   const Scenario& sc = o.scenario;
-  control::ControllerConfig config =
-      controllerConfig(sc, o.robot, o.mpc, o.controller, o.realtime);
+  control::ControllerConfig config = controllerConfig(sc, o.robot, o.mpc, o.controller, o.realtime);
   const model::RobotModel& robot = *config.robot;
   RobotSpec spec = o.robot;
   if (!o.truth_model.empty()) spec.truth_model = o.truth_model;
   Scenario world_scenario = sc;
   if (!o.truth_model.empty()) world_scenario.scene.clear();
-  World world(world_scenario, o.profile, spec, robot,
-              control::initialState(robot, config.task), o.seed);
+  World world(world_scenario, o.profile, spec, robot, control::initialState(robot, config.task),
+              o.seed);
   config.control_period = world.timestep();
   control::WholeBodyController controller(config);
   EpisodeMetrics metrics(sc, robot, config.grasp_frame);

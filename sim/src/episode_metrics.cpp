@@ -99,10 +99,10 @@ void EpisodeMetrics::finish(const Eigen::VectorXd& x, RunSummary& r) const {
   r.lift_final_error = m.lift_final_error;
   r.grasp_force_max = m.grasp_force_max;
   if (s_.task == TaskType::kDrive && planning_.hasOmniwheels())
-    r.final_error = (Eigen::Vector2d(x[planning_.omniwheels().dof_x],
-                                     x[planning_.omniwheels().dof_y]) -
-                     s_.goal)
-                        .norm();
+    r.final_error =
+        (Eigen::Vector2d(x[planning_.omniwheels().dof_x], x[planning_.omniwheels().dof_y]) -
+         s_.goal)
+            .norm();
   r.ee_rmse = ee_n_ ? std::sqrt(ee_sq_ / ee_n_) : 0.0;
   r.door_rmse_estimated_deg = door_n_ ? std::sqrt(door_sq_est_ / door_n_) : 0.0;
   r.door_rmse_true_deg = door_n_ ? std::sqrt(door_sq_true_ / door_n_) : 0.0;

@@ -37,9 +37,9 @@ void Recorder::writeHeaders() {
   timing_.precision(9);
 }
 
-void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d& ee,
-                      double tilt, double door_true_deg, const Eigen::Vector3d& grasp_force,
-                      const World& world, const control::WholeBodyController& controller) {
+void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d& ee, double tilt,
+                      double door_true_deg, const Eigen::Vector3d& grasp_force, const World& world,
+                      const control::WholeBodyController& controller) {
   const control::ControllerDiagnostics& d = controller.diagnostics();
   const Eigen::VectorXd& applied = world.appliedTorque();
   const Eigen::VectorXd& measured = world.measuredTorque();
@@ -60,8 +60,8 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
        << ',' << e.mass << ',' << e.damping << ',' << e.stiffness << ',' << e.static_force << ','
        << d.terms.feedback << ',' << d.terms.adaptive << ',' << d.force_applied.x() << ','
        << d.force_applied.y() << ',' << d.force_applied.z() << ',' << grasp_force.x() << ','
-       << grasp_force.y() << ',' << grasp_force.z() << ',' << d.door_desired * 180.0 / M_PI
-       << ',' << d.door_estimated * 180.0 / M_PI << ',' << door_true_deg;
+       << grasp_force.y() << ',' << grasp_force.z() << ',' << d.door_desired * 180.0 / M_PI << ','
+       << d.door_estimated * 180.0 / M_PI << ',' << door_true_deg;
   for (int i = 0; i < d.x.size(); ++i)
     log_ << ',' << d.x[i];
   log_ << ',' << control::toString(controller.mode()) << '\n';

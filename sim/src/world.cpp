@@ -70,8 +70,8 @@ World::World(const Scenario& scenario, const SimProfile& profile, const RobotSpe
   sensors_->reset(data_.get());
   x_truth_ = Eigen::VectorXd::Zero(planning.nx());
   queue_.assign(std::max(0, profile.actuation_latency_ticks) + 1, Eigen::VectorXd::Zero(nu));
-  readings_ = control::makeSensorReadings(
-      static_cast<int>(control::nonBaseJointDofs(planning).size()), nu);
+  readings_ =
+      control::makeSensorReadings(static_cast<int>(control::nonBaseJointDofs(planning).size()), nu);
 }
 
 // A point mass at the grasp site, rigid on the gripper (inertia about the new COM kept: a
@@ -150,7 +150,8 @@ Eigen::Vector3d World::graspForce() const {
   const mjData* d = data_.get();
   if (grasp_eq_ < 0 || !m->eq_active[grasp_eq_]) return f;
   for (int i = 0, row = 0; i < d->nefc && row < 3; ++i)
-    if (d->efc_type[i] == mjCNSTR_EQUALITY && d->efc_id[i] == grasp_eq_) f[row++] = -d->efc_force[i];
+    if (d->efc_type[i] == mjCNSTR_EQUALITY && d->efc_id[i] == grasp_eq_)
+      f[row++] = -d->efc_force[i];
   return f;
 }
 

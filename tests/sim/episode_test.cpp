@@ -80,7 +80,8 @@ TEST(EpisodeFaults, AFallEndsTheRunAndKeepsTheLog) {
   RunOptions o = options("balance", "sim");
   o.scenario.duration = 2.0;
   o.scenario.settle_time = 0.0;
-  o.scenario.initial_pose["base_pitch"] = 0.3;  // 17 deg: recoverable, but beyond the 10 deg limit below
+  o.scenario.initial_pose["base_pitch"] =
+      0.3;  // 17 deg: recoverable, but beyond the 10 deg limit below
   o.scenario.fall_tilt_deg = 10.0;
   std::ostringstream log, timing;
   const RunSummary r = runEpisode(o, log, timing);
@@ -101,7 +102,9 @@ namespace {
 // momentum observer (measured torques) plus the augmented Jacobian while the robot balances.
 TEST(ForceEstimate, RecoversAConstantForceAtTheGripper) {
   RunOptions o = options("balance", "sim");
-  o.scenario.initial_pose = {{"shoulder_yaw", 0.0}, {"shoulder_pitch", 0.3}, {"elbow", 0.6}};  // away from the arm's singularity
+  o.scenario.initial_pose = {{"shoulder_yaw", 0.0},
+                             {"shoulder_pitch", 0.3},
+                             {"elbow", 0.6}};  // away from the arm's singularity
   o.scenario.duration = 4.0;
   o.scenario.settle_time = 2.0;
   o.scenario.disturbance_force = Eigen::Vector3d(6.0, -3.0, -8.0);
@@ -258,9 +261,8 @@ RunOptions arm4(const std::string& scenario, const std::string& controller) {
   RunOptions o = options(scenario, "sim");
   o.robot = config::loadRobotSpec(o.scenario.robot);
   if (controller != "none")
-    o.controller =
-        config::readController(config::loadYamlFile(config::controllerPath(controller)).root(),
-                               0.001);
+    o.controller = config::readController(
+        config::loadYamlFile(config::controllerPath(controller)).root(), 0.001);
   return o;
 }
 

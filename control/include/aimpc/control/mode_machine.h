@@ -35,8 +35,7 @@ class ModeMachine {
   bool aborted() const { return aborted_; }
   // Whether the gripper is closed in the current mode.
   bool grasping() const {
-    return mode_ == Mode::kGrasp || mode_ == Mode::kInteract ||
-           (mode_ == Mode::kHold && grasped_);
+    return mode_ == Mode::kGrasp || mode_ == Mode::kInteract || (mode_ == Mode::kHold && grasped_);
   }
   // Whether the task clock and its references run (approach, grasp, interact, hold).
   bool taskActive() const {

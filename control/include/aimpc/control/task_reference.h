@@ -22,10 +22,10 @@
 #include <optional>
 #include <vector>
 
+#include "aimpc/control/task_settings.h"
 #include "aimpc/interaction/interaction_controller.h"
 #include "aimpc/model/robot_model.h"
 #include "aimpc/ocp/reference.h"
-#include "aimpc/control/task_settings.h"
 #include "aimpc/tasks/door_task.h"
 #include "aimpc/tasks/time_optimal_profile.h"
 

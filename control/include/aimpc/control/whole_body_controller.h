@@ -79,11 +79,11 @@ struct ControllerDiagnostics {
   bool ee_tracking = false;  // the grasp-point error counts in this tick (task_reference.h)
   // Force the robot applies ON the environment, from the observer on the measured torques [N]
   Eigen::Vector3d force_applied = Eigen::Vector3d::Zero();
-  model::EnvironmentParameters environment;  // the terms handed to the MPC model
-  interaction::InteractionTerms terms;       // PD and adaptive parts along v [N]
-  bool door = false;                         // a door task has started
+  model::EnvironmentParameters environment;         // the terms handed to the MPC model
+  interaction::InteractionTerms terms;              // PD and adaptive parts along v [N]
+  bool door = false;                                // a door task has started
   double door_desired = 0.0, door_estimated = 0.0;  // [rad]
-  bool mpc_updated = false;                  // an MPC update ran in this tick
+  bool mpc_updated = false;                         // an MPC update ran in this tick
 };
 
 // The planning state of the task's initial pose (named dofs set, the rest 0, at rest). Throws

@@ -33,8 +33,8 @@ struct RunOptions {
   mpc::MpcSettings mpc;
   bool realtime = false;
   unsigned seed = 1;
-  RobotSpec robot;             // the robot description (defaults: the shipped ballbot)
-  std::string truth_model;     // overrides the scene / the robot's truth model ("" = none)
+  RobotSpec robot;          // the robot description (defaults: the shipped ballbot)
+  std::string truth_model;  // overrides the scene / the robot's truth model ("" = none)
   // Interaction controller (PD, MIAC or MRAC) feeding the MPC's environment model every tick;
   // null = none (the MPC then plans with the robot alone).
   std::shared_ptr<interaction::InteractionController> controller;

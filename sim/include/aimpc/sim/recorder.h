@@ -1,9 +1,9 @@
 // Writes what an episode produces (docs/log-format.md): log.csv (one row every log_period:
 // time, true state, the controller's reference, applied and measured torques, grasp point and
 // its reference, tilt, MPC status, environment terms, force estimate, grasp force, door angles,
-// the controller's state estimate, the controller's mode), timing.csv (one row per synchronous MPC update with its wall time;
-// kept out of log.csv so that a synchronous log is byte-identical for a seed) and the summary
-// JSON. Streams are flushed at the end; nothing is written before the header.
+// the controller's state estimate, the controller's mode), timing.csv (one row per synchronous MPC
+// update with its wall time; kept out of log.csv so that a synchronous log is byte-identical for a
+// seed) and the summary JSON. Streams are flushed at the end; nothing is written before the header.
 #pragma once
 
 #include <ostream>

@@ -23,9 +23,8 @@ struct RobotSpec {
   // Truth position actuator held at 0 (a joint the planning model treats as rigid; "" = none).
   std::string wrist_servo = "wrist_servo";
   // Initial pose: planning dof name -> value [rad or m]; a scenario's `initial:` overrides it.
-  std::map<std::string, double> initial_pose{{"shoulder_yaw", 0.0},
-                                             {"shoulder_pitch", 0.3},
-                                             {"elbow", 0.6}};
+  std::map<std::string, double> initial_pose{
+      {"shoulder_yaw", 0.0}, {"shoulder_pitch", 0.3}, {"elbow", 0.6}};
 };
 
 }  // namespace aimpc::sim

@@ -42,7 +42,7 @@ struct SimProfile {
   Eigen::Vector3d base_com_offset = Eigen::Vector3d::Zero();  // [m], base frame
   double encoder_noise = 0.0, encoder_rate_noise = 0.0;
   double imu_angle_noise = 0.0, imu_rate_noise = 0.0;
-  double wheel_angle_noise = 0.0, wheel_rate_noise = 0.0;               // [rad], [rad/s]
+  double wheel_angle_noise = 0.0, wheel_rate_noise = 0.0;  // [rad], [rad/s]
   double torque_noise = 0.0, torque_bias = 0.0;
   int actuation_latency_ticks = 0;
 };

@@ -55,9 +55,9 @@ class World {
   std::string step();
 
   // Truth, after the last step.
-  const Eigen::VectorXd& truthState();          // planning state x read from the truth
+  const Eigen::VectorXd& truthState();             // planning state x read from the truth
   double tiltDeg(const Eigen::VectorXd& x) const;  // base tilt of x [deg] (0 for a fixed base)
-  Eigen::Vector3d graspForce() const;           // through the grasp equality [N, world]
+  Eigen::Vector3d graspForce() const;              // through the grasp equality [N, world]
   bool hasDoor() const { return door_; }
   DoorTruth door() const { return doorTruth(model_.get(), data_.get()); }
   // "geom_a / geom_b" of a contact with the door frame, "" when none.
