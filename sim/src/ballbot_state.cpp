@@ -10,14 +10,6 @@
 namespace aimpc::sim {
 namespace {
 
-int joint(const mjModel* m, const char* name, int type) {
-  const int j = mj_name2id(m, mjOBJ_JOINT, name);
-  if (j < 0) throw MujocoError(fmt::format("truth model: joint '{}' is missing", name));
-  if (m->jnt_type[j] != type)
-    throw MujocoError(fmt::format("truth model: joint '{}' has the wrong type", name));
-  return j;
-}
-
 Eigen::Quaterniond quat(const mjtNum* q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
 }
@@ -34,8 +26,8 @@ BallbotTruthState::BallbotTruthState(const mjModel* m, const model::RobotModel& 
     : planning_(planning) {
   const auto& w = planning.omniwheels();
   if (planning.hasOmniwheels()) {
-    const int ball = joint(m, "ball_free", mjJNT_FREE);
-    const int base = joint(m, "base_ball", mjJNT_BALL);
+    const int ball = requireJoint(m, "ball_free", mjJNT_FREE);
+    const int base = requireJoint(m, "base_ball", mjJNT_BALL);
     ball_qpos_ = m->jnt_qposadr[ball];
     ball_dof_ = m->jnt_dofadr[ball];
     base_qpos_ = m->jnt_qposadr[base];

@@ -165,4 +165,12 @@ std::string activeWarning(const mjData* data) {
   return "";
 }
 
+int requireJoint(const mjModel* m, const std::string& name, int type) {
+  const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+  if (j < 0) throw MujocoError("truth model: joint '" + name + "' is missing");
+  if (m->jnt_type[j] != type)
+    throw MujocoError("truth model: joint '" + name + "' has the wrong type");
+  return j;
+}
+
 }  // namespace aimpc::sim

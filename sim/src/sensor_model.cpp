@@ -10,14 +10,6 @@
 namespace aimpc::sim {
 namespace {
 
-int truthJoint(const mjModel* m, const std::string& name, int type) {
-  const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
-  if (j < 0) throw MujocoError(fmt::format("truth model: joint '{}' is missing", name));
-  if (m->jnt_type[j] != type)
-    throw MujocoError(fmt::format("truth model: joint '{}' has the wrong type", name));
-  return j;
-}
-
 Eigen::Quaterniond quat(const mjtNum* q) {
   return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
 }
@@ -32,8 +24,8 @@ SensorModel::SensorModel(const mjModel* m, const model::RobotModel& planning,
       bias_(Eigen::VectorXd::Zero(planning.nu())),
       rng_(seed) {
   if (ballbot_) {
-    const int ball = truthJoint(m, "ball_free", mjJNT_FREE);
-    const int base = truthJoint(m, "base_ball", mjJNT_BALL);
+    const int ball = requireJoint(m, "ball_free", mjJNT_FREE);
+    const int base = requireJoint(m, "base_ball", mjJNT_BALL);
     if (m->body_parentid[m->jnt_bodyid[base]] != m->jnt_bodyid[ball])
       throw MujocoError("truth model: the body of 'base_ball' must be a child of the ball's");
     ball_qpos_ = m->jnt_qposadr[ball];

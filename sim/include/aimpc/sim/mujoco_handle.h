@@ -51,6 +51,10 @@ std::string modelsDirectory();
 std::string planningModelPath();  // models/planning/ballbot.xml
 std::string truthModelPath();     // models/truth/ballbot.xml
 
+// The id of joint `name` of `type` (mjJNT_*); throws MujocoError("truth model: joint 'name' is
+// missing" / "has the wrong type").
+int requireJoint(const mjModel* m, const std::string& name, int type);
+
 // Names the first nonzero mjData warning ("" when none), e.g. "mjWARN_BADQACC (time 1.2 s)".
 std::string activeWarning(const mjData* data);
 
