@@ -261,7 +261,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   diag_.mpc_updated = tick_ % mpc_every_ == 0;
   if (diag_.mpc_updated) updateMpc(t);
 
-  // The low level: tau = u*(t) + K(t) (x*(t) - x), limited.
+  // The low level: tau = u*(t) + K(t) (x - x*(t)), limited.
   const mpc::Policy& policy = mpc_->policy(t);
   Eigen::VectorXd& u = command_.torque;
   if (policy.evaluate(t, x, u)) {

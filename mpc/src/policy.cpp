@@ -41,7 +41,7 @@ bool Policy::evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x_measu
   u_out = u[k];
   const int nx = static_cast<int>(xa.size());
   for (int j = 0; j < nx; ++j) {
-    const double dx = (1.0 - w) * xa[j] + w * xb[j] - x_measured[j];
+    const double dx = x_measured[j] - ((1.0 - w) * xa[j] + w * xb[j]);
     u_out += gain.col(j) * dx;
   }
   return u_out.allFinite();

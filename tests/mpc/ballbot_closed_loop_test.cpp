@@ -1,6 +1,7 @@
 // MPC in closed loop with the planning model itself as the plant (RK4 at 1 ms, MPC every 5 ms,
-// policy tau = u*(t) + K(t)(x*(t) - x) torque-limited at 1 kHz): the ballbot manipulator holds
-// its balance and moves the base 1 m; warm start cuts iterations; no allocation per update.
+// policy tau = u*(t) + K(t)(x - x*(t)) torque-limited at 1 kHz): the ballbot manipulator holds
+// its balance and moves the base 1 m; between slow updates the policy's feedback alone keeps it
+// up (the sign of the law); warm start cuts iterations; no allocation per update.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -59,6 +60,36 @@ TEST(BallbotClosedLoop, HoldsBalanceAndMovesTheBaseOneMetre) {
   EXPECT_NEAR(final_x, 1.0, 0.02);
   EXPECT_LT(max_tilt, 15.0 * M_PI / 180.0);
   EXPECT_LT(std::abs(x[robot.nv() + robot.dofIndex("ball_x")]), 0.05);
+}
+
+// MPC updates only every 100 ms from a base tilted by 3 deg: between updates the robot is held by
+// the policy's feedback alone, so it falls when the law's sign is not the solver's.
+TEST(BallbotClosedLoop, FeedbackAloneHoldsTheBalanceBetweenSlowUpdates) {
+  ClosedLoop c;
+  const auto& robot = c.p.robot;
+  c.ref.setConstant(c.x0, Eigen::VectorXd::Zero(robot.nu()));
+  Mpc mpc(c.problem, MpcSettings{});
+  auto plant = c.problem.dynamics->createData();
+  solver::Rk4Workspace rk4(robot.nx(), robot.nu());
+  Eigen::VectorXd x = c.x0, u(robot.nu()), xn(robot.nx());
+  const int pitch = robot.dofIndex("base_pitch"), roll = robot.dofIndex("base_roll");
+  x[pitch] = 3.0 * M_PI / 180.0;
+  double max_tilt = 0.0;
+  for (int step = 0; step < 3000; ++step) {
+    const double t = step * 0.001;
+    if (step % 100 == 0) {
+      ASSERT_TRUE(mpc.update(t, x, c.ref).published) << t;
+    }
+    ASSERT_TRUE(mpc.policy().evaluate(t, x, u));
+    for (int k = 0; k < robot.nu(); ++k)
+      u[k] = std::clamp(u[k], -robot.input(k).limit, robot.input(k).limit);
+    ASSERT_TRUE(solver::rk4Step(*c.problem.dynamics, *plant, t, x, u, 0.001, rk4, xn));
+    x = xn;
+    max_tilt = std::max({max_tilt, std::abs(x[pitch]), std::abs(x[roll])});
+  }
+  // with the opposite sign the rollout diverges within the first second (no policy published)
+  EXPECT_LT(max_tilt, 15.0 * M_PI / 180.0);
+  EXPECT_LT(std::abs(x[pitch]), 5.0 * M_PI / 180.0) << "on its way back upright";
 }
 
 }  // namespace

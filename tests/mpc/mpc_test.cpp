@@ -112,12 +112,12 @@ TEST(Policy, EvaluatesFeedforwardPlusFeedbackWithZeroOrderHold) {
   p.gains = {(Eigen::MatrixXd(1, 2) << 1, 10).finished(),
              (Eigen::MatrixXd(1, 2) << -1, 0.5).finished()};
   Eigen::VectorXd u(1);
-  // t = 0.05: x* = (0.5, 1), u* = 5, K = [1 10]; x = (0, 0) -> 5 + 0.5 + 10
+  // t = 0.05: x* = (0.5, 1), u* = 5, K = [1 10]; x = (0, 0) -> 5 + K (x - x*) = 5 - 0.5 - 10
   ASSERT_TRUE(p.evaluate(0.05, Eigen::Vector2d(0, 0), u));
-  EXPECT_DOUBLE_EQ(u[0], 15.5);
-  // t = 0.2: x* = (2, 3), u* = 7, K = [-1 0.5]; x = (1, 1) -> 7 - 1 + 1
-  ASSERT_TRUE(p.evaluate(0.2, Eigen::Vector2d(1, 1), u));
-  EXPECT_DOUBLE_EQ(u[0], 7.0);
+  EXPECT_DOUBLE_EQ(u[0], -5.5);
+  // t = 0.2: x* = (2, 3), u* = 7, K = [-1 0.5]; x = (1, 1) -> 7 + 1 - 1
+  ASSERT_TRUE(p.evaluate(0.2, Eigen::Vector2d(1, 2), u));
+  EXPECT_DOUBLE_EQ(u[0], 7.5);
   // Past the horizon the last node holds: x* = (3, 4), u* = 7.
   ASSERT_TRUE(p.evaluate(1.0, Eigen::Vector2d(3, 4), u));
   EXPECT_DOUBLE_EQ(u[0], 7.0);

@@ -12,7 +12,7 @@
 // task and the measurements into the environment terms of the MPC model (eq. 8); before the
 // task a second observer on the commanded torques estimates the model offset; every mpc_period
 // the MPC is updated (synchronously or in its own thread, mpc_driver.h) with the task's
-// references; the low level evaluates tau = u*(t) + K(t) (x*(t) - x) from the policy in force
+// references; the low level evaluates tau = u*(t) + K(t) (x - x*(t)) from the policy in force
 // and limits it to the actuator limits.
 //
 // Nothing here reads the truth or includes MuJoCo. No heap allocation in update() after the

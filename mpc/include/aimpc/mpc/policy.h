@@ -1,6 +1,9 @@
 // The policy an MPC update publishes (DESIGN.md section 6): node times t_k, planned states x_k,
 // inputs u_k and feedback gains K_k. The low level evaluates, at the simulation rate,
-//   tau = u*(t) + K(t) (x*(t) - x),
+//   tau = u*(t) + K(t) (x - x*(t)),
+// the solver's own feedback law (K = -Q_uu^-1 Q_ux of slq_solver.h acts on the deviation from the
+// plan, as in its rollout; the paper's tau* + Kp (q* - q) + Kd (qdot* - qdot) is the same law
+// with [Kp Kd] = -K),
 // with x*(t) linear between nodes and u*, K held over each interval [t_k, t_{k+1}) (the
 // zero-order hold the solver planned with); before t_0 the first node, after the horizon the
 // last. Evaluation does not allocate; copying a policy onto one of the same size neither.
@@ -21,7 +24,7 @@ struct Policy {
   bool empty() const { return u.empty(); }
   int nx() const { return x.empty() ? 0 : static_cast<int>(x[0].size()); }
   int nu() const { return u.empty() ? 0 : static_cast<int>(u[0].size()); }
-  // u_out = u*(t) + K(t) (x*(t) - x_measured). Returns false when the policy is empty or the
+  // u_out = u*(t) + K(t) (x_measured - x*(t)). Returns false when the policy is empty or the
   // result is not finite (u_out is then unspecified).
   bool evaluate(double t, const Eigen::Ref<const Eigen::VectorXd>& x_measured,
                 Eigen::Ref<Eigen::VectorXd> u_out) const;
