@@ -5,7 +5,8 @@ grid:
   intervals: 40              # number of intervals N over the horizon (>= 2)
   first_step: 0.02           # [s] first interval; later ones grow geometrically to fill T
   max_integration_step: 0.03 # [s] longest RK4 substep of an interval (0 = one step each); the
-                             # 93 ms tail steps diverge on a stiff identified environment
+                             # a stiff identified environment (MIAC's 60-100 N s/m on the
+                             # light end effector) needs substeps: RK4 is stable for |l| h < 2.785
 iterations_per_update: 1     # SLQ iterations per MPC update (the paper: 1)
 solver:
   threads: 1                 # worker threads for the per-node linearization (1 = none)

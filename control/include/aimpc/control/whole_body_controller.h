@@ -9,8 +9,9 @@
 // start the grasp-point and ball references start at the measured pose and the door task at the
 // grasp; the door EKF steps; a momentum observer on the measured torques and the augmented
 // Jacobian give the end-effector force; the interaction controller (PD, MIAC or MRAC) turns the
-// task and the measurements into the environment terms of the MPC model (eq. 8); before the
-// task a second observer on the commanded torques estimates the model offset; every mpc_period
+// task and the measurements into the environment terms of the MPC model (eq. 8); a second
+// observer on the commanded torques estimates the model offset (frozen once an interaction
+// controller starts its task, running throughout without one); every mpc_period
 // the MPC is updated (synchronously or in its own thread, mpc_driver.h) with the task's
 // references; the low level evaluates tau = u*(t) + K(t) (x - x*(t)) from the policy in force
 // and limits it to the actuator limits.
