@@ -29,8 +29,7 @@ int main(int argc, char** argv) try {
   const sim::RobotSpec robot = config::loadRobotSpec(task.robot);  // "arm4"
   const mpc::MpcSettings mpc =
       config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
-  std::shared_ptr<interaction::InteractionController> controller_law =
-      config::readController(config::loadYamlFile(config::controllerPath(law)).root(), 0.001);
+  auto controller_law = config::loadController(law, 0.001);
   control::ControllerConfig config = sim::controllerConfig(task, robot, mpc, controller_law);
 
   sim::installMujocoHandlers();

@@ -29,8 +29,7 @@ int main(int argc, char** argv) try {
   const sim::RobotSpec robot = config::loadRobotSpec("ballbot");
   const mpc::MpcSettings mpc =
       config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
-  std::shared_ptr<interaction::InteractionController> mrac =
-      config::readController(config::loadYamlFile(config::controllerPath("mrac")).root(), 0.001);
+  auto mrac = config::loadController("mrac", 0.001);  // the filter's sample time: 1 ms
   control::ControllerConfig config = sim::controllerConfig(task, robot, mpc, mrac);
 
   // 2. Our world: the door scene in MuJoCo, with the robot at the controller's start state.

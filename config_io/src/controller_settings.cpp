@@ -63,4 +63,9 @@ std::unique_ptr<interaction::InteractionController> readController(const YamlNod
   return c;
 }
 
+std::shared_ptr<interaction::InteractionController> loadController(const std::string& name_or_file,
+                                                                   double control_period) {
+  return readController(loadYamlFile(controllerPath(name_or_file)).root(), control_period);
+}
+
 }  // namespace aimpc::config

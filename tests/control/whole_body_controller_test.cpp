@@ -30,8 +30,7 @@ struct Case {
     const mpc::MpcSettings mpc = config::readMpcSettings(
         config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
     std::shared_ptr<interaction::InteractionController> c;
-    if (law != "none")
-      c = config::readController(config::loadYamlFile(config::controllerPath(law)).root(), 1e-3);
+    if (law != "none") c = config::loadController(law, 1e-3);
     config = sim::controllerConfig(scenario, robot, mpc, c);
   }
 };

@@ -135,8 +135,7 @@ TEST(Miac, IdentifiesAHeldPayloadWithTheRightSign) {
   o.scenario.offset_observer_gain = 0.0;  // the payload is the environment, not a model error
   o.scenario.payload_mass = 2.0;
   o.scenario.interaction_direction = Eigen::Vector3d::UnitZ();
-  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("miac"));
-  o.controller = config::readController(doc.root(), 0.001);
+  o.controller = config::loadController("miac", 0.001);
   const RunSummary r = run(o);
   ASSERT_TRUE(r.succeeded()) << r.fault;
   EXPECT_NEAR(r.environment.static_force, 2.0 * 9.81, 0.5);
@@ -155,8 +154,7 @@ namespace {
 // point at least 3 times better (RMSE) than the PD baseline, in both profiles.
 RunSummary push(const std::string& profile, const std::string& controller) {
   RunOptions o = options("push", profile);
-  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath(controller));
-  o.controller = config::readController(doc.root(), 0.001);
+  o.controller = config::loadController(controller, 0.001);
   return run(o);
 }
 
@@ -186,8 +184,7 @@ INSTANTIATE_TEST_SUITE_P(Profiles, Push, ::testing::Values("sim", "hardware"),
 TEST(PushWithoutGuide, PdFalls) {
   RunOptions o = options("push", "sim");
   o.scenario.guide_mass = o.scenario.guide_stiffness = o.scenario.guide_damping = 0.0;
-  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("pd"));
-  o.controller = config::readController(doc.root(), 0.001);
+  o.controller = config::loadController("pd", 0.001);
   const RunSummary r = run(o);
   EXPECT_TRUE(r.fell);
 }
@@ -203,8 +200,7 @@ namespace {
 // tracks the door angle at least twice as well as the PD baseline and ends within 1 deg.
 RunSummary door(const std::string& scenario, const std::string& controller) {
   RunOptions o = options(scenario, "sim");
-  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath(controller));
-  o.controller = config::readController(doc.root(), 0.001);
+  o.controller = config::loadController(controller, 0.001);
   return run(o);
 }
 
@@ -235,8 +231,7 @@ namespace {
 TEST(Lift, MracHoldsTheUnknownPayloadWherePdSags) {
   const auto lift = [](const std::string& controller) {
     RunOptions o = options("lift", "sim");
-    const config::YamlDocument doc = config::loadYamlFile(config::controllerPath(controller));
-    o.controller = config::readController(doc.root(), 0.001);
+    o.controller = config::loadController(controller, 0.001);
     return run(o);
   };
   const RunSummary pd = lift("pd"), mrac = lift("mrac");
@@ -260,9 +255,7 @@ namespace {
 RunOptions arm4(const std::string& scenario, const std::string& controller) {
   RunOptions o = options(scenario, "sim");
   o.robot = config::loadRobotSpec(o.scenario.robot);
-  if (controller != "none")
-    o.controller = config::readController(
-        config::loadYamlFile(config::controllerPath(controller)).root(), 0.001);
+  if (controller != "none") o.controller = config::loadController(controller, 0.001);
   return o;
 }
 

@@ -24,8 +24,7 @@ TEST(RealTime, MiacPushTracksWithTheEnvironmentTermsInTheMpcThread) {
       config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
   o.profile = simProfile("sim");
   o.realtime = true;
-  const config::YamlDocument doc = config::loadYamlFile(config::controllerPath("miac"));
-  o.controller = config::readController(doc.root(), 0.001);
+  o.controller = config::loadController("miac", 0.001);
   std::ostringstream log, timing;
   const RunSummary r = runEpisode(o, log, timing);
   std::cout << summaryJson(o, r);

@@ -14,5 +14,8 @@ std::unique_ptr<interaction::InteractionController> readController(const YamlNod
                                                                    double control_period);
 // pd | miac | mrac -> <config>/controllers/NAME.yaml; anything else is a path.
 std::string controllerPath(const std::string& name_or_file);
+// loadYamlFile(controllerPath(name_or_file)) and readController.
+std::shared_ptr<interaction::InteractionController> loadController(const std::string& name_or_file,
+                                                                   double control_period);
 
 }  // namespace aimpc::config
