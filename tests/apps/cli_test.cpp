@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -189,6 +190,53 @@ TEST(Cli, BenchMpcWithTheEnvironmentModelPrintsItsJson) {
   const Result bad = aimpc("bench mpc --problem ballbot-door --updates 20");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.output.find("--problem"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+
+namespace {
+
+// A unique folder of this test run (two test runs at once cannot collide).
+fs::path uniqueDir(const std::string& name) {
+  std::string pattern = (fs::path(::testing::TempDir()) / (name + "_XXXXXX")).string();
+  return fs::path(mkdtemp(pattern.data()));
+}
+
+// `--robot NAME` picks the robot description: the fixed-base arm reaches with its own model.
+TEST(CliRobot, RobotFlagRunsTheSecondRobot) {
+  const fs::path dir = uniqueDir("cli_robot");
+  const Result r = aimpc("run --scenario arm4_reach --robot arm4 --duration 0.5 --out " +
+                         (dir / "out").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const std::string summary = readFile(dir / "out" / "summary.json");
+  EXPECT_NE(summary.find("\"robot\": \"arm4\""), std::string::npos) << summary;
+  EXPECT_NE(readFile(dir / "out" / "log.csv").find(",q_wrist_pitch,"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// A robot description is strict like every other file: a misspelled key names file, line and
+// the key, and nothing is written.
+TEST(CliRobot, MisspelledRobotKeyIsRejectedBeforeAnythingRuns) {
+  const fs::path dir = uniqueDir("cli_bad_robot");
+  std::string robot =
+      readFile(fs::path(AIMPC_CONFIG_DIR) / ".." / "models" / "robots" / "arm4.yaml");
+  const std::string from = "gripper_body: gripper";
+  robot.replace(robot.find(from), from.size(), "gripper_body: gripper\ngriper_body: gripper");
+  // the model paths are relative to the file: write it beside the shipped one's models
+  const fs::path file = dir / "arm4_typo.yaml";
+  std::string fixed = robot;
+  for (const char* key : {"truth_model: ", "planning_model: "}) {
+    const size_t at = fixed.find(key) + std::string(key).size();
+    fixed.insert(at, (fs::path(AIMPC_CONFIG_DIR) / ".." / "models" / "robots").string() + "/");
+  }
+  std::ofstream(file) << fixed;
+  const Result r = aimpc("run --scenario arm4_reach --robot " + file.string() + " --out " +
+                         (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("arm4_typo.yaml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("griper_body: unknown key"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
