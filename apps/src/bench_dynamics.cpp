@@ -8,9 +8,11 @@
 
 #include "aimpc/model/forward_dynamics.h"
 #include "aimpc/model/robot_data.h"
+#include "aimpc/ocp/robot_dynamics.h"
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/planning_actuation.h"
 #include "aimpc/sim/robot_model_builder.h"
+#include "aimpc/solver/rk4.h"
 
 namespace aimpc::apps {
 namespace {
@@ -73,7 +75,14 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
     mju_copy(d->ctrl, us[s].data(), nu);
   };
   // All methods are timed state by state, interleaved, so that they share machine conditions.
-  std::vector<double> fd_us, lin_us, mj_us, mj_fwd_us, own_fd_us;
+  std::vector<double> fd_us, lin_us, mj_us, mj_fwd_us, own_fd_us, rk4_us;
+  // What the solver linearizes: one RK4 step of the timestep with its exact Jacobians, the
+  // discrete transition that mjd_transitionFD differentiates numerically.
+  const ocp::RobotDynamics dynamics(robot);
+  const auto dyn_data = dynamics.createData();
+  solver::Rk4Workspace rk4(nx, nu);
+  Eigen::VectorXd x_next(nx);
+  Eigen::MatrixXd ad_rk4(nx, nx), bd_rk4(nx, nu);
   Eigen::VectorXd qdd0(nv), xp(nx), up(nu);
   for (int s = 0; s < o.states; ++s) {
     fd_us.push_back(timePerCall(o.repeats, [&] {
@@ -100,6 +109,11 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
       }
       sink += a(nv, 0);
     }));
+    rk4_us.push_back(timePerCall(o.repeats, [&] {
+      solver::rk4StepDerivatives(dynamics, *dyn_data, 0.0, xs[s], us[s], m->opt.timestep, rk4,
+                                 x_next, ad_rk4, bd_rk4);
+      sink += ad_rk4(0, 0);
+    }));
     mj_us.push_back(timePerCall(std::max(1, o.repeats / 5), [&] {
       setMujocoState(s);
       const mjtNum time = d->time;
@@ -115,15 +129,18 @@ std::string benchDynamics(const BenchDynamicsOptions& o) {
   }
 
   const double fd = median(fd_us), lin = median(lin_us), mj = median(mj_us),
-               mjf = median(mj_fwd_us);
+               mjf = median(mj_fwd_us), rk4d = median(rk4_us);
   return fmt::format(
       "{{\"benchmark\": \"dynamics\", \"model\": \"{}\", \"nq\": {}, \"nu\": {}, \"states\": {}, "
       "\"repeats\": {}, \"forward_dynamics_us_median\": {:.4f}, "
       "\"linearization_us_median\": {:.4f}, \"mujoco_forward_us_median\": {:.4f}, "
       "\"own_forward_difference_linearization_us_median\": {:.4f}, "
       "\"mjd_transitionFD_us_median\": {:.4f}, \"speedup_linearization_vs_mjd_transitionFD\": "
-      "{:.2f}, \"checksum\": {:.6g}}}",
-      path, nv, nu, o.states, o.repeats, fd, lin, mjf, median(own_fd_us), mj, mj / lin, sink);
+      "{:.2f}, \"rk4_step_derivatives_us_median\": {:.4f}, "
+      "\"speedup_rk4_step_derivatives_vs_mjd_transitionFD\": {:.2f}, \"timestep_s\": {}, "
+      "\"checksum\": {:.6g}}}",
+      path, nv, nu, o.states, o.repeats, fd, lin, mjf, median(own_fd_us), mj, mj / lin, rk4d,
+      mj / rk4d, m->opt.timestep, sink);
 }
 
 }  // namespace aimpc::apps

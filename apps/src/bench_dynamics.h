@@ -1,6 +1,8 @@
 // `aimpc bench dynamics`: median wall time of our forward dynamics and full linearization
-// (A, B of f(x, u)) of the planning model, against MuJoCo's mjd_transitionFD (forward
-// differences) on the same model and states, in one run. Prints one JSON object.
+// (A, B of f(x, u)) of the planning model, and of one RK4 step of the model's timestep with its
+// exact Jacobians (the discrete transition the solver linearizes), against MuJoCo's
+// mjd_transitionFD (forward differences of the same discrete transition) on the same model and
+// states, in one run. Prints one JSON object.
 #pragma once
 
 #include <string>

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -237,6 +238,36 @@ TEST(CliRobot, MisspelledRobotKeyIsRejectedBeforeAnythingRuns) {
   EXPECT_NE(r.output.find("griper_body: unknown key"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// The number after "key": in a one-line JSON object (NaN when absent).
+double jsonNumber(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) return std::nan("");
+  return std::stod(json.substr(at + key.size() + 4));
+}
+
+// `bench dynamics` prints one JSON object with every timing, and its speed-ups are the ratios
+// of the printed medians (the discrete RK4-step derivative beside MuJoCo's finite differences
+// of the same transition).
+TEST(Cli, BenchDynamicsPrintsItsJsonWithConsistentRatios) {
+  const Result r = aimpc("bench dynamics --states 3 --repeats 2");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* key :
+       {"forward_dynamics_us_median", "linearization_us_median", "mujoco_forward_us_median",
+        "own_forward_difference_linearization_us_median", "mjd_transitionFD_us_median",
+        "rk4_step_derivatives_us_median", "timestep_s"})
+    EXPECT_GT(jsonNumber(r.output, key), 0.0) << key << " in " << r.output;
+  const double mj = jsonNumber(r.output, "mjd_transitionFD_us_median");
+  EXPECT_NEAR(jsonNumber(r.output, "speedup_linearization_vs_mjd_transitionFD"),
+              mj / jsonNumber(r.output, "linearization_us_median"), 0.01);
+  EXPECT_NEAR(jsonNumber(r.output, "speedup_rk4_step_derivatives_vs_mjd_transitionFD"),
+              mj / jsonNumber(r.output, "rk4_step_derivatives_us_median"), 0.01);
+  EXPECT_EQ(jsonNumber(r.output, "timestep_s"), 0.001);
 }
 
 }  // namespace
