@@ -240,6 +240,16 @@ int benchPaper(const BenchPaperOptions& o) {
                        hw->code == 0 && b <= 1.5 * a,
                        fmt::format("sim {:.4g}, hardware {:.4g}", a, b)});
   }
+  // The runs' own MPC update times (synchronous: wall time of each update inside the loop).
+  table +=
+      "\n## MPC update times\n\nPer run: wall time of the MPC updates [ms] and the updates "
+      "slower than the MPC period (`overruns`), measured inside the runs.\n\n| run | updates | "
+      "p50 | p99 | max | overruns |\n|---|---|---|---|---|---|\n";
+  for (const Job& j : jobs)
+    table += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {} |\n",
+                         key(j.command.scenario, j.command.controller, j.command.profile),
+                         j.summary.mpc_updates, j.summary.solve_ms_p50, j.summary.solve_ms_p99,
+                         j.summary.solve_ms_max, j.summary.overruns);
   bool all_pass = true;
   table += "\n## Targets (issue 6)\n\n| target | met | detail |\n|---|---|---|\n";
   for (const Target& t : targets) {
@@ -258,12 +268,14 @@ int benchPaper(const BenchPaperOptions& o) {
         "\"door_rmse_true_deg\": {:.4f}, \"door_final_error_estimated_deg\": {:.4f}, "
         "\"door_final_error_true_deg\": {:.4f}, \"door_max_angle_deg\": {:.3f}, "
         "\"lift_rmse_m\": {:.5f}, \"lift_final_error_m\": {:.5f}, \"grasp_force_mean_n\": {:.3f}, "
-        "\"mpc_p50_ms\": {:.4f}, \"wall_s\": {:.2f}}}{}\n",
+        "\"mpc_p50_ms\": {:.4f}, \"mpc_p99_ms\": {:.4f}, \"mpc_max_ms\": {:.4f}, "
+        "\"mpc_updates\": {}, \"mpc_overruns\": {}, \"wall_s\": {:.2f}}}{}\n",
         j.command.scenario, j.command.controller, j.command.profile, j.code,
         j.code == 2 ? j.error : s.fault, s.max_tilt_deg, s.door_rmse_estimated_deg,
         s.door_rmse_true_deg, s.door_final_error_estimated_deg, s.door_final_error_true_deg,
         s.door_max_angle_deg, s.lift_rmse, s.lift_final_error, s.grasp_force_mean, s.solve_ms_p50,
-        j.wall, i + 1 < jobs.size() ? "," : "");
+        s.solve_ms_p99, s.solve_ms_max, s.mpc_updates, s.overruns, j.wall,
+        i + 1 < jobs.size() ? "," : "");
   }
   json += "  ],\n  \"targets\": [\n";
   for (size_t i = 0; i < targets.size(); ++i)

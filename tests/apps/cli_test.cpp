@@ -271,3 +271,28 @@ TEST(Cli, BenchDynamicsPrintsItsJsonWithConsistentRatios) {
 }
 
 }  // namespace
+
+namespace {
+
+// A one-run `bench paper` (the lift with MRAC in `sim`): its table, its summary with every run's
+// metrics and MPC update times, and the exit code of its targets.
+TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
+  const fs::path dir = uniqueDir("cli_bench_paper");
+  const Result r = aimpc(
+      "bench paper --scenarios lift --controllers mrac --profiles sim "
+      "--no-plots --jobs 1 --out " +
+      (dir / "out").string());
+  EXPECT_EQ(r.code, 0) << r.output;  // the one target that applies: no run fell
+  const std::string table = readFile(dir / "out" / "table.md");
+  EXPECT_NE(table.find("## MPC update times"), std::string::npos) << table;
+  // (2 s settle + 8 s task) / 5 ms = 2000 updates
+  EXPECT_NE(table.find("| lift_mrac_sim | 2000 |"), std::string::npos) << table;
+  const std::string summary = readFile(dir / "out" / "summary.json");
+  for (const char* key : {"\"lift_rmse_m\"", "\"mpc_p99_ms\"", "\"mpc_max_ms\"",
+                          "\"mpc_updates\": 2000", "\"mpc_overruns\"", "\"all_targets_met\": true"})
+    EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
+  EXPECT_TRUE(fs::exists(dir / "out" / "lift_mrac_sim" / "log.csv"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
