@@ -4,7 +4,8 @@
 Usage: scripts/plot_paper.py DIR
 
 Reads DIR/<scenario>_<controller>_<profile>/log.csv (written by `aimpc run` / `aimpc bench
-paper`) and writes, for each profile present:
+paper`; the first seed's runs, other seeds' folders end in _seed<S>) and writes, for each
+profile present:
   DIR/fig3_door_angle_<profile>.png   desired, estimated and true door angle per controller
                                       (rows PD, MIAC, MRAC; columns light, heavy door)
   DIR/fig4_mrac_terms_<profile>.png   MRAC's adaptive term Y pi^ and PD term k_s sigma [N]
@@ -62,8 +63,10 @@ def missing(ax, what):
 
 
 def main(out):
+    # the first seed's runs (folders without a _seed<S> suffix)
     profiles = sorted({name.rsplit("_", 1)[1] for name in os.listdir(out)
-                       if os.path.isdir(os.path.join(out, name)) and "_" in name})
+                       if os.path.isdir(os.path.join(out, name)) and "_" in name
+                       and "_seed" not in name})
     for profile in profiles:
         runs = {(s, c): load(os.path.join(out, f"{s}_{c}_{profile}"))
                 for s in ["door_light", "door_heavy", "lift"] for c in CONTROLLERS}

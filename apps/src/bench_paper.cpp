@@ -60,20 +60,64 @@ std::string failure(const Job& j) {
   return j.summary.succeeded() ? "" : "FAULT";
 }
 
-std::string doorCell(const Job* j, bool vs_true) {
-  if (!j) return "-";
-  const sim::RunSummary& s = j->summary;
-  const double rmse = vs_true ? s.door_rmse_true_deg : s.door_rmse_estimated_deg;
-  const double fin = vs_true ? s.door_final_error_true_deg : s.door_final_error_estimated_deg;
-  const std::string f = failure(*j);
-  return fmt::format("{:.2f} / {:.2f}{}", rmse, fin, f.empty() ? "" : " " + f);
+// The runs of one scenario, controller and profile: one per seed.
+using Cell = std::vector<const Job*>;
+using Metric = double (*)(const sim::RunSummary&);
+
+double median(const Cell& c, Metric m) {
+  std::vector<double> v;
+  for (const Job* j : c)
+    v.push_back(m(j->summary));
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+// The worst over seeds: the largest m, or the smallest when `smallest`.
+double worst(const Cell& c, Metric m, bool smallest = false) {
+  double w = smallest ? INFINITY : -INFINITY;
+  for (const Job* j : c)
+    w = smallest ? std::min(w, m(j->summary)) : std::max(w, m(j->summary));
+  return w;
+}
+bool allSucceeded(const Cell& c) {
+  return std::all_of(c.begin(), c.end(), [](const Job* j) { return j->code == 0; });
+}
+std::string failures(const Cell& c) {
+  std::string f;
+  int n = 0;
+  for (const Job* j : c)
+    if (const std::string x = failure(*j); !x.empty()) {
+      f = x;
+      ++n;
+    }
+  if (n == 0) return "";
+  return c.size() == 1 ? " " + f : fmt::format(" {} ({} of {})", f, n, c.size());
 }
 
-std::string liftCell(const Job* j) {
-  if (!j) return "-";
-  const std::string f = failure(*j);
-  return fmt::format("{:.1f} / {:.1f}{}", 1e3 * j->summary.lift_rmse,
-                     1e3 * j->summary.lift_final_error, f.empty() ? "" : " " + f);
+double doorRmseEst(const sim::RunSummary& s) { return s.door_rmse_estimated_deg; }
+double doorRmseTrue(const sim::RunSummary& s) { return s.door_rmse_true_deg; }
+double doorFinalEst(const sim::RunSummary& s) { return s.door_final_error_estimated_deg; }
+double doorFinalTrue(const sim::RunSummary& s) { return s.door_final_error_true_deg; }
+double doorMaxAngle(const sim::RunSummary& s) { return s.door_max_angle_deg; }
+double liftRmse(const sim::RunSummary& s) { return s.lift_rmse; }
+double liftFinalAbs(const sim::RunSummary& s) { return std::abs(s.lift_final_error); }
+double liftFinal(const sim::RunSummary& s) { return s.lift_final_error; }
+
+// "RMSE / final" as medians over the seeds, and the worst RMSE when there are several.
+std::string cellText(const Cell* c, Metric rmse, Metric final_error, double scale,
+                     const char* format) {
+  if (!c) return "-";
+  std::string t = fmt::format(fmt::runtime(format), scale * median(*c, rmse),
+                              scale * median(*c, final_error));
+  if (c->size() > 1) t += fmt::format(" (worst {:.2f})", scale * worst(*c, rmse));
+  return t + failures(*c);
+}
+std::string doorCell(const Cell* c, bool vs_true) {
+  return vs_true ? cellText(c, doorRmseTrue, doorFinalTrue, 1.0, "{:.2f} / {:.2f}")
+                 : cellText(c, doorRmseEst, doorFinalEst, 1.0, "{:.2f} / {:.2f}");
+}
+std::string liftCell(const Cell* c) {
+  return cellText(c, liftRmse, liftFinal, 1e3, "{:.1f} / {:.1f}");
 }
 
 struct Target {
@@ -86,18 +130,26 @@ struct Target {
 
 int benchPaper(const BenchPaperOptions& o) {
   std::vector<Job> jobs;
+  if (o.seeds < 1) {
+    fmt::print(stderr, "aimpc bench paper: --seeds must be >= 1, got {}\n", o.seeds);
+    return 2;
+  }
   for (const std::string& profile : o.profiles)
     for (const std::string& scenario : o.scenarios)
-      for (const std::string& controller : o.controllers) {
-        Job j;
-        j.command.scenario = scenario;
-        j.command.profile = profile;
-        j.command.controller = controller;
-        j.command.seed = o.seed;
-        j.command.out =
-            (std::filesystem::path(o.out) / key(scenario, controller, profile)).string();
-        jobs.push_back(std::move(j));
-      }
+      for (const std::string& controller : o.controllers)
+        // `sim` has no noise: every seed gives the same run, so it runs once
+        for (int i = 0; i < (profile == "sim" ? 1 : o.seeds); ++i) {
+          Job j;
+          j.command.scenario = scenario;
+          j.command.profile = profile;
+          j.command.controller = controller;
+          j.command.seed = o.seed + static_cast<unsigned>(i);
+          // the first seed's run keeps the plain name (the figures read it)
+          const std::string name = key(scenario, controller, profile) +
+                                   (i == 0 ? "" : fmt::format("_seed{}", j.command.seed));
+          j.command.out = (std::filesystem::path(o.out) / name).string();
+          jobs.push_back(std::move(j));
+        }
   try {  // every input checked before the first run
     for (Job& j : jobs)
       prepareRun(j.command, j.run, j.effective);
@@ -138,8 +190,9 @@ int benchPaper(const BenchPaperOptions& o) {
       else
         metric = fmt::format("height RMSE {:.1f} mm, final {:.1f} mm", 1e3 * s.lift_rmse,
                              1e3 * s.lift_final_error);
-      fmt::print("[{:2}/{}] {} {} {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done,
+      fmt::print("[{:2}/{}] {} {} {} seed {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done,
                  jobs.size(), j.command.scenario, j.command.controller, j.command.profile,
+                 j.command.seed,
                  j.code == 0 ? "success" : (j.code == 2 ? "ERROR" : "FAILED"), metric, j.wall, left,
                  j.code == 2 ? " - " + j.error : (s.fault.empty() ? "" : " - " + s.fault));
       std::fflush(stdout);
@@ -151,13 +204,13 @@ int benchPaper(const BenchPaperOptions& o) {
   for (std::thread& t : pool)
     t.join();
 
-  std::map<std::string, const Job*> by;
+  std::map<std::string, Cell> by;
   for (const Job& j : jobs)
-    by[key(j.command.scenario, j.command.controller, j.command.profile)] = &j;
+    by[key(j.command.scenario, j.command.controller, j.command.profile)].push_back(&j);
   const auto find = [&](const std::string& s, const std::string& c,
-                        const std::string& p) -> const Job* {
+                        const std::string& p) -> const Cell* {
     const auto it = by.find(key(s, c, p));
-    return it == by.end() ? nullptr : it->second;
+    return it == by.end() ? nullptr : &it->second;
   };
 
   // Table in the form of the paper's Table I, one block per profile.
@@ -165,7 +218,9 @@ int benchPaper(const BenchPaperOptions& o) {
       "# aimpc bench paper\n\nDoor-angle error [deg] as RMSE / final error (target minus angle "
       "at the end), desired vs EKF-estimated angle (as the paper's Table I) and desired vs true "
       "angle; the paper's hardware numbers beside. Lift: grasp-point height error [mm], RMSE / "
-      "final. FELL, FRAME (door-frame contact) and FAULT mark a failed run.\n";
+      "final. FELL, FRAME (door-frame contact) and FAULT mark a failed run. With several seeds "
+      "a cell gives the medians over the seeds and the worst RMSE; `sim` has no noise and runs "
+      "once. The targets are judged on the worst seed.\n";
   for (const std::string& p : o.profiles) {
     table += fmt::format(
         "\n## Profile `{}`\n\n| controller | light door (est.) | light door (true) | heavy door "
@@ -203,42 +258,47 @@ int benchPaper(const BenchPaperOptions& o) {
       }
     targets.push_back({"no run falls or touches the frame", all, all ? "all succeeded" : bad});
   }
+  // Judged on the worst seed: the PD baseline's best run against each adaptive controller's
+  // worst, the largest door angle PD reached, the hardware's worst RMSE against sim.
   for (const std::string& p : o.profiles) {
     for (const char* door : {"door_light", "door_heavy"}) {
-      const Job *pd = find(door, "pd", p), *mi = find(door, "miac", p), *mr = find(door, "mrac", p);
+      const Cell *pd = find(door, "pd", p), *mi = find(door, "miac", p), *mr = find(door, "mrac", p);
       if (!pd || !mi || !mr) continue;
-      const double rp = pd->summary.door_rmse_estimated_deg;
-      const double best =
-          std::max(mi->summary.door_rmse_estimated_deg, mr->summary.door_rmse_estimated_deg);
+      const double rp = worst(*pd, doorRmseEst, true);
+      const double bad = std::max(worst(*mi, doorRmseEst), worst(*mr, doorRmseEst));
       targets.push_back({fmt::format("{} {}: PD RMSE >= 2x MIAC's and MRAC's", door, p),
-                         rp >= 2.0 * best,
-                         fmt::format("PD {:.2f}, worst adaptive {:.2f}", rp, best)});
+                         rp >= 2.0 * bad,
+                         fmt::format("PD best {:.2f}, adaptive worst {:.2f}", rp, bad)});
       const double limit = std::string(door) == "door_light" ? 2.6 : 4.9;
       targets.push_back(
           {fmt::format("{} {}: MIAC and MRAC RMSE below the paper's {:.1f} deg", door, p, limit),
-           best < limit && mi->code == 0 && mr->code == 0, fmt::format("worst {:.2f} deg", best)});
+           bad < limit && allSucceeded(*mi) && allSucceeded(*mr),
+           fmt::format("worst {:.2f} deg", bad)});
     }
-    if (const Job* pd = find("door_heavy", "pd", p))
+    if (const Cell* pd = find("door_heavy", "pd", p)) {
+      const double largest = worst(*pd, doorMaxAngle);
       targets.push_back({fmt::format("door_heavy {}: PD does not reach 70 deg", p),
-                         pd->summary.door_max_angle_deg < 70.0,
-                         fmt::format("largest angle {:.2f} deg", pd->summary.door_max_angle_deg)});
-    const Job *lpd = find("lift", "pd", p), *lmr = find("lift", "mrac", p);
-    if (lpd && lmr)
-      targets.push_back(
-          {fmt::format("lift {}: PD final height error >= 3x MRAC's", p),
-           std::abs(lpd->summary.lift_final_error) >= 3.0 * std::abs(lmr->summary.lift_final_error),
-           fmt::format("PD {:.1f} mm, MRAC {:.1f} mm", 1e3 * lpd->summary.lift_final_error,
-                       1e3 * lmr->summary.lift_final_error)});
+                         largest < 70.0, fmt::format("largest angle {:.2f} deg", largest)});
+    }
+    const Cell *lpd = find("lift", "pd", p), *lmr = find("lift", "mrac", p);
+    if (lpd && lmr) {
+      const double pd_final = worst(*lpd, liftFinalAbs, true), mr_final = worst(*lmr, liftFinalAbs);
+      targets.push_back({fmt::format("lift {}: PD final height error >= 3x MRAC's", p),
+                         pd_final >= 3.0 * mr_final,
+                         fmt::format("PD smallest {:.1f} mm, MRAC largest {:.1f} mm",
+                                     1e3 * pd_final, 1e3 * mr_final)});
+    }
   }
   for (const std::string& s : o.scenarios) {
-    const Job *sim = find(s, "mrac", "sim"), *hw = find(s, "mrac", "hardware");
-    if (!sim || !hw) continue;
-    const bool door = sim->run.scenario.task == sim::TaskType::kDoor;
-    const double a = door ? sim->summary.door_rmse_estimated_deg : sim->summary.lift_rmse;
-    const double b = door ? hw->summary.door_rmse_estimated_deg : hw->summary.lift_rmse;
+    const Cell *sim = find(s, "mrac", "sim"), *hw = find(s, "mrac", "hardware");
+    if (!sim || !hw || sim->empty()) continue;
+    const bool door = sim->front()->run.scenario.task == sim::TaskType::kDoor;
+    const Metric m = door ? doorRmseEst : liftRmse;
+    const double a = median(*sim, m), b = worst(*hw, m);
     targets.push_back({fmt::format("{}: MRAC hardware RMSE within 1.5x of sim", s),
-                       hw->code == 0 && b <= 1.5 * a,
-                       fmt::format("sim {:.4g}, hardware {:.4g}", a, b)});
+                       allSucceeded(*hw) && b <= 1.5 * a,
+                       fmt::format("sim {:.4g}, hardware worst {:.4g} (median {:.4g})", a, b,
+                                   median(*hw, m))});
   }
   // The runs' own MPC update times (synchronous: wall time of each update inside the loop).
   table +=
@@ -247,11 +307,11 @@ int benchPaper(const BenchPaperOptions& o) {
       "p50 | p99 | max | overruns |\n|---|---|---|---|---|---|\n";
   for (const Job& j : jobs)
     table += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {} |\n",
-                         key(j.command.scenario, j.command.controller, j.command.profile),
+                         std::filesystem::path(j.command.out).filename().string(),
                          j.summary.mpc_updates, j.summary.solve_ms_p50, j.summary.solve_ms_p99,
                          j.summary.solve_ms_max, j.summary.overruns);
   bool all_pass = true;
-  table += "\n## Targets (issue 6)\n\n| target | met | detail |\n|---|---|---|\n";
+  table += "\n## Targets (judged on the worst seed)\n\n| target | met | detail |\n|---|---|---|\n";
   for (const Target& t : targets) {
     all_pass = all_pass && t.pass;
     table += fmt::format("| {} | {} | {} |\n", t.name, t.pass ? "yes" : "**no**", t.detail);
@@ -263,14 +323,15 @@ int benchPaper(const BenchPaperOptions& o) {
     const Job& j = jobs[i];
     const sim::RunSummary& s = j.summary;
     json += fmt::format(
-        "    {{\"scenario\": \"{}\", \"controller\": \"{}\", \"profile\": \"{}\", \"exit_code\": "
+        "    {{\"scenario\": \"{}\", \"controller\": \"{}\", \"profile\": \"{}\", \"seed\": {}, "
+        "\"exit_code\": "
         "{}, \"fault\": \"{}\", \"max_tilt_deg\": {:.3f}, \"door_rmse_estimated_deg\": {:.4f}, "
         "\"door_rmse_true_deg\": {:.4f}, \"door_final_error_estimated_deg\": {:.4f}, "
         "\"door_final_error_true_deg\": {:.4f}, \"door_max_angle_deg\": {:.3f}, "
         "\"lift_rmse_m\": {:.5f}, \"lift_final_error_m\": {:.5f}, \"grasp_force_mean_n\": {:.3f}, "
         "\"mpc_p50_ms\": {:.4f}, \"mpc_p99_ms\": {:.4f}, \"mpc_max_ms\": {:.4f}, "
         "\"mpc_updates\": {}, \"mpc_overruns\": {}, \"wall_s\": {:.2f}}}{}\n",
-        j.command.scenario, j.command.controller, j.command.profile, j.code,
+        j.command.scenario, j.command.controller, j.command.profile, j.command.seed, j.code,
         j.code == 2 ? j.error : s.fault, s.max_tilt_deg, s.door_rmse_estimated_deg,
         s.door_rmse_true_deg, s.door_final_error_estimated_deg, s.door_final_error_true_deg,
         s.door_max_angle_deg, s.lift_rmse, s.lift_final_error, s.grasp_force_mean, s.solve_ms_p50,

@@ -54,7 +54,10 @@ int main(int argc, char** argv) {
   bench_paper->add_option("--scenarios", paper.scenarios,
                           "scenarios (default door_light door_heavy lift)");
   bench_paper->add_option("--controllers", paper.controllers, "controllers (default pd miac mrac)");
-  bench_paper->add_option("--seed", paper.seed, "random seed of the sensor noise");
+  bench_paper->add_option("--seed", paper.seed, "first random seed of the sensor noise");
+  bench_paper->add_option("--seeds", paper.seeds,
+                          "noise seeds per hardware cell (default 5; sim runs once)")
+      ->check(CLI::Range(1, 100));
   bench_paper->add_flag("!--no-plots", paper.plots, "skip the figures");
 
   aimpc::apps::RunCommandOptions run;
