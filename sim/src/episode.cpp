@@ -48,14 +48,14 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
               o.seed);
   config.control_period = world.timestep();
   control::WholeBodyController controller(config);
-  EpisodeMetrics metrics(sc, robot, config.grasp_frame);
+  RunSummary r;
+  EpisodeMetrics metrics(sc, robot, config.grasp_frame, r);
   Recorder recorder(robot, o.realtime, log, timing);
   recorder.writeHeaders();
 
   const double dt = world.timestep();
   const int log_every = std::max(1, static_cast<int>(std::lround(sc.log_period / dt)));
   const long steps = std::lround((sc.settle_time + sc.duration) / dt);
-  RunSummary r;
   std::vector<double> solve_ms;
   solve_ms.reserve(steps * dt / sc.mpc_period + 2);
   const auto wall_start = Clock::now();
@@ -119,7 +119,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
     r.solve_ms_max = solve_ms.empty() ? 0.0 : *std::max_element(solve_ms.begin(), solve_ms.end());
   }
   r.final_mode = control::toString(controller.mode());
-  metrics.finish(world.truthState(), r);
+  metrics.finish(world.truthState());
   r.environment = controller.diagnostics().environment;
   recorder.flush();
   return r;

@@ -9,8 +9,12 @@
 namespace aimpc::sim {
 
 EpisodeMetrics::EpisodeMetrics(const Scenario& scenario, const model::RobotModel& planning,
-                               const std::string& grasp_frame)
-    : s_(scenario), planning_(planning), kin_(planning), grasp_(planning.frameIndex(grasp_frame)) {}
+                               const std::string& grasp_frame, RunSummary& out)
+    : s_(scenario),
+      planning_(planning),
+      kin_(planning),
+      grasp_(planning.frameIndex(grasp_frame)),
+      r_(out) {}
 
 double EpisodeMetrics::observeTruth(double tau, const Eigen::VectorXd& x, World& world) {
   const double tilt = world.tiltDeg(x);
@@ -83,21 +87,8 @@ void EpisodeMetrics::observeGraspForce(double tau, const Eigen::Vector3d& f) {
   ++grasp_force_n_;
 }
 
-void EpisodeMetrics::finish(const Eigen::VectorXd& x, RunSummary& r) const {
-  const RunSummary& m = r_;
-  r.max_tilt_deg = m.max_tilt_deg;
-  r.drift = m.drift;
-  r.overshoot = m.overshoot;
-  r.settle_max_tilt_deg = m.settle_max_tilt_deg;
-  r.settle_drift = m.settle_drift;
-  r.ee_max_error = m.ee_max_error;
-  r.estimate_ball_error = m.estimate_ball_error;
-  r.estimate_ball_rate_error = m.estimate_ball_rate_error;
-  r.door_final_error_estimated_deg = m.door_final_error_estimated_deg;
-  r.door_final_error_true_deg = m.door_final_error_true_deg;
-  r.door_max_angle_deg = m.door_max_angle_deg;
-  r.lift_final_error = m.lift_final_error;
-  r.grasp_force_max = m.grasp_force_max;
+void EpisodeMetrics::finish(const Eigen::VectorXd& x) {
+  RunSummary& r = r_;
   if (s_.task == TaskType::kDrive && planning_.hasOmniwheels())
     r.final_error =
         (Eigen::Vector2d(x[planning_.omniwheels().dof_x], x[planning_.omniwheels().dof_y]) -

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -117,13 +118,15 @@ TEST_F(BadScenario, SectionOfAnotherTask) {
 }
 
 TEST(Cli, MissingScenarioFileAndBadFlags) {
-  Result r = aimpc("run --scenario /nonexistent/x.yaml --out /tmp/aimpc_cli_never");
+  const fs::path never =
+      fs::path(::testing::TempDir()) / ("aimpc_cli_never_" + std::to_string(::getpid()));
+  Result r = aimpc("run --scenario /nonexistent/x.yaml --out " + never.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/nonexistent/x.yaml"), std::string::npos) << r.output;
-  r = aimpc("run --scenario drive --profile lab --out /tmp/aimpc_cli_never");
+  r = aimpc("run --scenario drive --profile lab --out " + never.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("--profile"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists("/tmp/aimpc_cli_never"));
+  EXPECT_FALSE(fs::exists(never));
 }
 
 TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "aimpc/model/forward_dynamics.h"
@@ -17,6 +18,13 @@
 
 namespace aimpc::sim {
 namespace {
+
+// A file name in a folder of this test run alone (two runs at once cannot collide).
+std::string uniquePath(const std::string& file) {
+  std::string dir = ::testing::TempDir() + "aimpc_builder_XXXXXX";
+  if (!mkdtemp(dir.data())) return ::testing::TempDir() + file;
+  return dir + "/" + file;
+}
 
 using testing::PlanningModel;
 using testing::RandomState;
@@ -120,7 +128,7 @@ TEST(RobotModelBuilder, ForwardDynamicsEqualsMujocoWithWheelMap) {
 }
 
 TEST(RobotModelBuilder, RejectsUnsupportedJointNamingIt) {
-  const std::string path = ::testing::TempDir() + "/ball_joint.xml";
+  const std::string path = uniquePath("ball_joint.xml");
   std::ofstream(path) << R"(<mujoco><worldbody><body name="b"><joint name="spin" type="ball"/>
     <geom size="0.1" mass="1"/></body></worldbody></mujoco>)";
   const MjModelPtr m = loadModel(path);
@@ -146,7 +154,7 @@ TEST(RobotModelBuilder, RejectsMissingSiteNamingIt) {
 }
 
 TEST(LoadModel, MalformedFileNamesPathAndReason) {
-  const std::string path = ::testing::TempDir() + "/malformed.xml";
+  const std::string path = uniquePath("malformed.xml");
   std::ofstream(path) << "<mujoco><worldbody><body></worldbody>";
   try {
     loadModel(path);
@@ -156,7 +164,7 @@ TEST(LoadModel, MalformedFileNamesPathAndReason) {
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find("cannot load MJCF"), std::string::npos) << what;
   }
-  EXPECT_THROW(loadModel(::testing::TempDir() + "/does_not_exist.xml"), MujocoError);
+  EXPECT_THROW(loadModel(uniquePath("does_not_exist.xml")), MujocoError);
 }
 
 }  // namespace

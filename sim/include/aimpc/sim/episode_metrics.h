@@ -16,8 +16,9 @@ namespace aimpc::sim {
 
 class EpisodeMetrics {
  public:
+  // Writes the metrics into `out` (which must outlive it) as they are observed.
   EpisodeMetrics(const Scenario& scenario, const model::RobotModel& planning,
-                 const std::string& grasp_frame);
+                 const std::string& grasp_frame, RunSummary& out);
   // The truth of tick t before the controller runs; returns the tilt [deg].
   double observeTruth(double task_time, const Eigen::VectorXd& x_true, World& world);
   // What the controller did in the tick (x_true: the truth of observeTruth).
@@ -27,15 +28,15 @@ class EpisodeMetrics {
   void observeGraspForce(double task_time, const Eigen::Vector3d& force);
   const Eigen::Vector3d& eeTrue() const { return ee_true_; }
   double doorTrueDeg() const { return door_true_deg_; }
-  // Fills the task metrics of r (max tilt, drift, RMSEs, means...).
-  void finish(const Eigen::VectorXd& x_true_final, RunSummary& r) const;
+  // Fills the metrics that need the whole run (RMSEs, means, the drive's final error).
+  void finish(const Eigen::VectorXd& x_true_final);
 
  private:
   const Scenario& s_;
   const model::RobotModel& planning_;
   model::RobotData kin_;
   int grasp_ = -1;
-  RunSummary r_;
+  RunSummary& r_;
   Eigen::Vector2d start_ = Eigen::Vector2d::Zero(), path_ = Eigen::Vector2d::Zero();
   bool started_ = false;
   Eigen::Vector3d ee_true_ = Eigen::Vector3d::Zero();
