@@ -103,9 +103,6 @@ TEST(TaskReference, PushMovesGraspPointAndBallOnTheTimeOptimalProfile) {
 TEST(TaskReference, PushInteractionTaskFollowsTheProfileAlongV) {
   TaskWorld u;
   u.push();
-  u.s.guide_mass = 50.0;
-  u.s.guide_stiffness = 2000.0;
-  u.s.guide_damping = 400.0;
   TaskReference ref(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
   const Eigen::Vector3d v = u.s.interaction_direction;
   // accelerating (t < 0.5 s), cruising, braking (total 3.83 s), done
@@ -120,10 +117,41 @@ TEST(TaskReference, PushInteractionTaskFollowsTheProfileAlongV) {
     EXPECT_LT((it.pdot_d - rate[i] * v).norm(), 1e-6) << t[i];
     EXPECT_NEAR(it.xddot_d, accel[i], 1e-6) << t[i];
     EXPECT_NEAR(it.x0, v.dot(u.ee0), 1e-15);
-    EXPECT_EQ(it.guide_mass, 50.0);
-    EXPECT_EQ(it.guide_stiffness, 2000.0);
-    EXPECT_EQ(it.guide_damping, 400.0);
   }
+}
+
+// The mode machine's hold starts when the motion is done: at the profile's closed-form duration
+// for the push (d / v + v / a), at the end of the out-and-back for the reach.
+TEST(TaskReference, MotionIsDoneAtTheEndOfTheTasksProfile) {
+  TaskWorld u;
+  u.push();
+  const TaskReference push(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
+  const double total = 0.5 / 0.15 + 0.15 / 0.3;
+  EXPECT_FALSE(push.motionDone(total - 1e-3));
+  EXPECT_TRUE(push.motionDone(total + 1e-3));
+  u.s.task = TaskType::kReach;
+  u.s.reach_start = 1.0;
+  u.s.reach_period = 6.0;
+  const TaskReference reach(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
+  EXPECT_FALSE(reach.motionDone(6.99));
+  EXPECT_TRUE(reach.motionDone(7.0));
+}
+
+// freeze(t) (the controller's stop mode) holds every reference where it was at t, while the
+// unfrozen reference goes on moving.
+TEST(TaskReference, FreezeHoldsEveryReferenceAtTheFreezeTime) {
+  TaskWorld u;
+  u.push();
+  TaskReference moving(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
+  TaskReference frozen(u.s, u.p.robot, u.x0, u.ee0, u.quat0, nullptr);
+  frozen.freeze(1.0);
+  Eigen::VectorXd x1(u.p.robot.nx()), x3(u.p.robot.nx());
+  EXPECT_EQ(frozen.eePosition(3.0), moving.eePosition(1.0));
+  EXPECT_GT((moving.eePosition(3.0) - moving.eePosition(1.0)).norm(), 0.2);
+  frozen.state(3.0, x3);
+  moving.state(1.0, x1);
+  EXPECT_EQ(x3, x1);
+  EXPECT_GT(std::abs(x1[u.ix()] - u.x0[u.ix()]), 0.0) << "the ball had moved by t = 1 s";
 }
 
 TEST(TaskReference, LiftRisesFromLiftStartAndHolds) {

@@ -63,18 +63,21 @@ TEST(InteractionController, PdAndMracGiveNoEnvironmentModelButAForce) {
     EXPECT_EQ(out.static_force, 0.0);
     EXPECT_GT(out.virtual_force.norm(), 0.0) << c->name();
   }
-  // PD: exactly eq. 6 in the task frame.
+  // PD, eq. 6 by hand (identity task frame): K (p_d - p) + D (pdot_d - pdot) with
+  // p_d - p = (0.02, 0.03, -0.01), pdot_d - pdot = (0.01, 0.03, 0).
   const ImpedancePd pd(Eigen::Vector3d(200, 400, 300), Eigen::Vector3d(20, 40, 30));
-  Eigen::Vector3d expected;
-  ASSERT_TRUE(pd.force(task().p_d, task().pdot_d, m.p, m.pdot, task().task_frame, expected));
   PdInteraction pdc(pd);
   model::EnvironmentParameters out;
   ASSERT_TRUE(pdc.update(0.001, task(), m, out));
-  EXPECT_LT((out.virtual_force - expected).norm(), 1e-12);
-  // MRAC: f_ee = lambda v.
+  EXPECT_LT((out.virtual_force - Eigen::Vector3d(4.0 + 0.2, 12.0 + 1.2, -3.0)).norm(), 1e-9)
+      << out.virtual_force.transpose();
+  // MRAC's first tick from pi^ = 0, eqs. 12-15 by hand: along v = (0.6, 0.8, 0), x = v.p = 0.464,
+  // xdot = v.pdot = 0.07, so x~ = 0.036, xdot~ = 0.03, sigma = 0.03 + 3 * 0.036 = 0.138 and
+  // lambda = k_s sigma = 13.8 N; f_ee = lambda v.
   MracInteraction mrac{MracLaw::Settings{}};
   ASSERT_TRUE(mrac.update(0.001, task(), m, out));
-  EXPECT_LT((out.virtual_force - mrac.law().force() * task().direction).norm(), 1e-12);
+  EXPECT_LT((out.virtual_force - 13.8 * task().direction).norm(), 1e-9)
+      << out.virtual_force.transpose();
 }
 
 TEST(InteractionController, MiacIdentifiesAnEnvironmentAlongAnObliqueDirection) {
