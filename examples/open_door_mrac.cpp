@@ -1,4 +1,4 @@
-// Opens the light door (paper V.B) with MRAC: aimpc's WholeBodyController driven from a plain
+// Opens the light door (paper IV.B) with MRAC: aimpc's WholeBodyController driven from a plain
 // MuJoCo loop, as a robot's own control loop would drive it. No aimpc runner: this file owns the
 // loop, steps MuJoCo, closes the gripper when the controller asks, and reads the door angle.
 //

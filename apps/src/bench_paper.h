@@ -1,4 +1,4 @@
-// `aimpc bench paper`: the paper's experiments (section V) reproduced in simulation. Runs PD,
+// `aimpc bench paper`: the paper's experiments (section IV) reproduced in simulation. Runs PD,
 // MIAC and MRAC (config/controllers/*.yaml, one gains file per controller for every task) on
 // the light door, the heavy door and the lift (config/scenarios/{door_light,door_heavy,lift}.yaml)
 // in the `sim` and `hardware` profiles (`hardware` with `seeds` noise seeds, `sim` once: it has

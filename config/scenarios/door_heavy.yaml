@@ -1,4 +1,4 @@
-# Open the heavy door of models/truth/door.xml to 70 deg (paper V.B): the gripper grasps the
+# Open the heavy door of models/truth/door.xml to 70 deg (paper IV.B): the gripper grasps the
 # handle when the task starts; the door EKF estimates hinge, radius and angle from the gripper;
 # the door-angle reference is the time-optimal profile re-planned every tick. Heavy door
 # (overrides below: 4.2 kg box, damping 30 N m s/rad, friction 9.5 N m: about 22.7 N).

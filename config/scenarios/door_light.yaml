@@ -1,4 +1,4 @@
-# Open the light door of models/truth/door.xml to 70 deg (paper V.B): the gripper grasps the
+# Open the light door of models/truth/door.xml to 70 deg (paper IV.B): the gripper grasps the
 # handle when the task starts; the door EKF estimates hinge, radius and angle from the gripper;
 # the door-angle reference is the time-optimal profile re-planned every tick. Light door: 1.5 kg
 # box, hinge damping 18 N m s/rad, friction 5 N m (about 12.7 N at the handle at 0.25 rad/s).

@@ -1,4 +1,4 @@
-# Lift an unknown payload (paper V.C): the gripper grasps a 2 kg payload (in the truth model
+# Lift an unknown payload (paper IV.C): the gripper grasps a 2 kg payload (in the truth model
 # only: no controller is told its mass) when the task starts, holds it, then raises it 0.3 m on
 # a time-optimal rest-to-rest profile and holds it there.
 name: lift

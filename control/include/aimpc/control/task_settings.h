@@ -37,7 +37,7 @@ struct TaskSettings {
   // |a| <= push_max_acceleration
   double push_distance = 0.5;                                    // [m]
   double push_max_velocity = 0.15, push_max_acceleration = 0.3;  // [m/s], [m/s^2]
-  // door (paper V.B): the gripper grasps the handle when the task starts and opens the door to
+  // door (paper IV.B): the gripper grasps the handle when the task starts and opens the door to
   // door_target_deg. The door-angle reference comes from the time-optimal profile
   // (|thetadot| <= door_max_rate, |thetaddot| <= door_max_acceleration) re-planned every tick;
   // the door EKF (tasks/door_ekf.h) estimates hinge, radius and angle from the measured grasp
@@ -51,7 +51,7 @@ struct TaskSettings {
   double door_measurement_std = 1.2e-3;  // [m] grasp-point noise the EKF assumes
   bool door_ball_arc = true;
   double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
-  // lift (paper V.C): the payload is grasped when the task starts; from lift_start on the
+  // lift (paper IV.C): the payload is grasped when the task starts; from lift_start on the
   // grasp point rises lift_height on a time-optimal rest-to-rest profile (|v| <=
   // lift_max_velocity, |a| <= lift_max_acceleration) and is held there.
   double lift_height = 0.3, lift_start = 1.0;                   // [m], [s] task time

@@ -1,4 +1,4 @@
-// Extended Kalman filter for a hinged door grasped at its handle (paper section IV.A "Door
+// Extended Kalman filter for a hinged door grasped at its handle (paper section IV.B "Door
 // Opening": an EKF estimates the door radius, angle and hinge position, which re-plan the
 // time-optimal door-angle reference; DESIGN.md section 8).
 //

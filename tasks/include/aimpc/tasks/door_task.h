@@ -1,4 +1,4 @@
-// The door-opening task of the paper (section V.B): references for the MPC and the interaction
+// The door-opening task of the paper (section IV.B): references for the MPC and the interaction
 // controller from the door EKF (door_ekf.h) and the time-optimal door-angle profile
 // (time_optimal_profile.h), re-planned every control tick from the previous reference.
 //   theta_d(t):  the profile from the closed door (0 rad) to `target`, |thetadot_d| <= max_rate,
