@@ -17,13 +17,18 @@
 namespace aimpc::sim {
 namespace {
 
-RunOptions options(const std::string& scenario, const std::string& profile, unsigned seed = 1) {
+// The shipped scenario on its robot, with the interaction controller `controller` (pd, miac,
+// mrac or none).
+RunOptions options(const std::string& scenario, const std::string& profile,
+                   const std::string& controller = "none", unsigned seed = 1) {
   RunOptions o;
   o.scenario = config::readScenario(config::loadYamlFile(config::scenarioPath(scenario)).root());
+  o.robot = config::loadRobotSpec(o.scenario.robot);
   o.mpc =
       config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
   o.profile = simProfile(profile);
   o.seed = seed;
+  if (controller != "none") o.controller = config::loadController(controller, 0.001);
   return o;
 }
 
@@ -64,7 +69,7 @@ INSTANTIATE_TEST_SUITE_P(Profiles, Episode, ::testing::Values("sim", "hardware")
                          [](const auto& info) { return std::string(info.param); });
 
 TEST(EpisodeDeterminism, SameSeedGivesByteIdenticalLog) {
-  RunOptions o = options("drive", "hardware", 7);
+  RunOptions o = options("drive", "hardware", "none", 7);
   o.scenario.duration = 1.0;
   std::ostringstream a, b, c, ta, tb, tc;
   runEpisode(o, a, ta);
@@ -128,14 +133,13 @@ namespace {
 // v = up), and with the estimate in its model the MPC holds the grasp point up, where the
 // payload-unaware MPC lets it sag.
 TEST(Miac, IdentifiesAHeldPayloadWithTheRightSign) {
-  RunOptions o = options("balance", "sim");
+  RunOptions o = options("balance", "sim", "miac");
   o.scenario.initial_pose = {{"shoulder_yaw", 0.0}, {"shoulder_pitch", 0.3}, {"elbow", 0.6}};
   o.scenario.duration = 6.0;
   o.scenario.settle_time = 0.0;
   o.scenario.offset_observer_gain = 0.0;  // the payload is the environment, not a model error
   o.scenario.payload_mass = 2.0;
   o.scenario.interaction_direction = Eigen::Vector3d::UnitZ();
-  o.controller = config::loadController("miac", 0.001);
   const RunSummary r = run(o);
   ASSERT_TRUE(r.succeeded()) << r.fault;
   EXPECT_NEAR(r.environment.static_force, 2.0 * 9.81, 0.5);
@@ -153,9 +157,7 @@ namespace {
 // time-optimal profile. Every controller keeps the robot balanced; MIAC and MRAC track the grasp
 // point at least 3 times better (RMSE) than the PD baseline, in both profiles.
 RunSummary push(const std::string& profile, const std::string& controller) {
-  RunOptions o = options("push", profile);
-  o.controller = config::loadController(controller, 0.001);
-  return run(o);
+  return run(options("push", profile, controller));
 }
 
 class Push : public ::testing::TestWithParam<const char*> {};
@@ -182,9 +184,8 @@ INSTANTIATE_TEST_SUITE_P(Profiles, Push, ::testing::Values("sim", "hardware"),
 // Why the scenario gives the MPC the rail's guide: without it the MPC leans on the handle, the
 // rail carries the robot's weight and the PD-controlled push falls over.
 TEST(PushWithoutGuide, PdFalls) {
-  RunOptions o = options("push", "sim");
+  RunOptions o = options("push", "sim", "pd");
   o.scenario.guide_mass = o.scenario.guide_stiffness = o.scenario.guide_damping = 0.0;
-  o.controller = config::loadController("pd", 0.001);
   const RunSummary r = run(o);
   EXPECT_TRUE(r.fell);
 }
@@ -199,9 +200,7 @@ namespace {
 // re-planned time-optimal profile open it to 70 deg without a fall or a frame contact; MRAC
 // tracks the door angle at least twice as well as the PD baseline and ends within 1 deg.
 RunSummary door(const std::string& scenario, const std::string& controller) {
-  RunOptions o = options(scenario, "sim");
-  o.controller = config::loadController(controller, 0.001);
-  return run(o);
+  return run(options(scenario, "sim", controller));
 }
 
 TEST(Door, LightDoorOpensWithMracTwiceAsWellAsPd) {
@@ -230,9 +229,7 @@ namespace {
 // MRAC's final height error; MRAC tracks the height within 1 cm RMSE.
 TEST(Lift, MracHoldsTheUnknownPayloadWherePdSags) {
   const auto lift = [](const std::string& controller) {
-    RunOptions o = options("lift", "sim");
-    o.controller = config::loadController(controller, 0.001);
-    return run(o);
+    return run(options("lift", "sim", controller));
   };
   const RunSummary pd = lift("pd"), mrac = lift("mrac");
   ASSERT_TRUE(pd.succeeded()) << pd.fault;
@@ -252,15 +249,8 @@ namespace {
 // The second robot (models/robots/arm4.yaml, a fixed-base 4-joint arm): the same controller
 // and scenarios format, another robot description. Its reach tracks the line; its push moves
 // the unknown cart 0.15 m with PD, MIAC and MRAC, and MIAC identifies the cart (2 kg, 10 N s/m).
-RunOptions arm4(const std::string& scenario, const std::string& controller) {
-  RunOptions o = options(scenario, "sim");
-  o.robot = config::loadRobotSpec(o.scenario.robot);
-  if (controller != "none") o.controller = config::loadController(controller, 0.001);
-  return o;
-}
-
 TEST(Arm4, ReachTracksTheLine) {
-  const RunOptions o = arm4("arm4_reach", "none");
+  const RunOptions o = options("arm4_reach", "sim");
   ASSERT_EQ(o.robot.name, "arm4");
   const RunSummary r = run(o);
   ASSERT_TRUE(r.succeeded()) << r.fault;
@@ -272,7 +262,7 @@ TEST(Arm4, ReachTracksTheLine) {
 
 TEST(Arm4, PushMovesTheCartWithEveryController) {
   for (const char* c : {"pd", "miac", "mrac"}) {
-    RunOptions o = arm4("arm4_push", c);
+    RunOptions o = options("arm4_push", "sim", c);
     std::ostringstream log, timing;
     const RunSummary r = runEpisode(o, log, timing);
     ASSERT_TRUE(r.succeeded()) << c << ": " << r.fault;
@@ -290,7 +280,7 @@ TEST(Arm4, PushMovesTheCartWithEveryController) {
 
 // Every log row carries the controller's mode: a push goes balance -> grasp -> interact.
 TEST(EpisodeLog, EveryRowCarriesTheControllersMode) {
-  RunOptions o = arm4("arm4_push", "mrac");
+  RunOptions o = options("arm4_push", "sim", "mrac");
   o.scenario.duration = 0.5;
   std::ostringstream log, timing;
   ASSERT_TRUE(runEpisode(o, log, timing).succeeded());
