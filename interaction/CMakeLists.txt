@@ -1,6 +1,7 @@
 add_library(aimpc_interaction
   src/momentum_observer.cpp
   src/impedance_pd.cpp
+  src/task_frame.cpp
   src/environment_kalman_filter.cpp
   src/mrac_law.cpp
   src/augmented_jacobian_force.cpp

@@ -1,10 +1,13 @@
 # MIAC (paper eqs. 9-11): the impedance PD plus a Kalman filter identifying pi = [m, b, k, f_s]
 # along the manipulation direction from the measured interaction force; the estimates feed the
-# MPC model (eq. 8). The filter's sample time is the control period. Every key is required.
+# MPC model (eq. 7). The filter's sample time is the control period. Every key is required.
 controller: miac
 pd:
-  stiffness: [150.0, 300.0, 300.0]   # [N/m]
-  damping: [20.0, 40.0, 40.0]        # [N s/m]
+  # along the task frame (interaction/task_frame.h): tangential = the manipulation direction v
+  # (door arc tangent, push direction, lift up), radial = horizontal across v (the door leaf),
+  # vertical = the third axis. Stiff along v, compliant radially (paper V.B).
+  stiffness: {tangential: 300.0, radial: 150.0, vertical: 300.0}  # [N/m]
+  damping: {tangential: 40.0, radial: 20.0, vertical: 40.0}       # [N s/m]
 filter:
   initial_estimate: [0.0, 0.0, 0.0, 0.0]        # [kg, N s/m, N/m, N]
   initial_covariance: [10.0, 100.0, 1.0e4, 100.0]  # variances, same units squared

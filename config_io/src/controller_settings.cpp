@@ -1,6 +1,9 @@
 #include "aimpc/config/controller_settings.h"
 
+#include <optional>
+
 #include "aimpc/config/mpc_settings.h"
+#include "aimpc/interaction/task_frame.h"
 
 namespace aimpc::config {
 namespace {
@@ -13,9 +16,27 @@ Eigen::Vector4d vec4(const YamlNode& n, const char* key, const Range& r) {
   const auto v = n.numbers(key, 4, r);
   return {v[0], v[1], v[2], v[3]};
 }
+// Gains along the task frame's axes (interaction/task_frame.h), named: a positional list would
+// not say which axis is which.
+Eigen::Vector3d taskAxes(const YamlNode& pd, const char* key) {
+  std::optional<YamlNode> axes;
+  try {
+    axes = pd.child(key);
+  } catch (const ConfigError&) {
+    if (!pd.has(key)) throw;  // "missing key"
+    pd.fail(key, "expected a map {tangential, radial, vertical} (the gains along the manipulation "
+                 "direction, across it horizontally, and along the third axis)");
+  }
+  Eigen::Vector3d g;
+  g[interaction::kTangential] = axes->number("tangential", nonNegative());
+  g[interaction::kRadial] = axes->number("radial", nonNegative());
+  g[interaction::kVertical] = axes->number("vertical", nonNegative());
+  axes->finish();
+  return g;
+}
 interaction::ImpedancePd readPd(const YamlNode& node) {
   const YamlNode pd = node.child("pd");
-  return {vec3(pd, "stiffness", nonNegative()), vec3(pd, "damping", nonNegative())};
+  return {taskAxes(pd, "stiffness"), taskAxes(pd, "damping")};
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aimpc/interaction/task_frame.h"
+
 namespace aimpc::control {
 namespace {
 
@@ -144,7 +146,6 @@ interaction::InteractionTask TaskReference::interactionTask(double t) const {
     double th, thd, thdd;
     doorAngle(t, th, thd, thdd);
     it.direction = door_->direction(th);
-    it.task_frame = door_->taskFrame(th);
     it.p_d = door_->gripperPosition(th);
     it.pdot_d = door_->gripperVelocity(th, thd);
     it.xddot_d = it.direction.dot(door_->gripperAcceleration(th, thd, thdd));
@@ -156,6 +157,7 @@ interaction::InteractionTask TaskReference::interactionTask(double t) const {
     it.pdot_d = (pp - pm) / (2 * h);
     it.xddot_d = it.direction.dot(pp - 2 * it.p_d + pm) / (h * h);
   }
+  interaction::taskFrameAlong(it.direction, it.task_frame);  // v is unit: never fails
   it.x_d = it.direction.dot(it.p_d);
   it.xdot_d = it.direction.dot(it.pdot_d);
   it.x0 = it.direction.dot(ee0_);

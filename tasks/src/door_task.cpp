@@ -86,13 +86,4 @@ Eigen::Vector3d DoorTask::direction(double theta) const {
   return {t.x(), t.y(), 0.0};
 }
 
-Eigen::Matrix3d DoorTask::taskFrame(double theta) const {
-  Eigen::Matrix3d r;
-  const Eigen::Vector3d t = direction(theta);
-  r.col(0) = t;
-  r.col(1) = Eigen::Vector3d(-t.y(), t.x(), 0.0);  // z x t
-  r.col(2) = Eigen::Vector3d::UnitZ();
-  return r;
-}
-
 }  // namespace aimpc::tasks

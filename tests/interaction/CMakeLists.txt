@@ -8,3 +8,4 @@ aimpc_add_test(interaction_mrac_law_test SOURCES mrac_law_test.cpp LIBS aimpc::i
 aimpc_add_test(interaction_augmented_jacobian_force_test SOURCES augmented_jacobian_force_test.cpp
   LIBS aimpc::interaction aimpc::sim)
 aimpc_add_test(interaction_controller_test SOURCES interaction_controller_test.cpp LIBS aimpc::interaction)
+aimpc_add_test(interaction_task_frame_test SOURCES task_frame_test.cpp LIBS aimpc::interaction)

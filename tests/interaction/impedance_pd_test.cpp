@@ -16,7 +16,8 @@
 namespace aimpc::interaction {
 namespace {
 
-// Door frame at opening angle theta: columns radial, tangential, vertical (world frame).
+// Door frame (task_frame.h) with tangent t = (cos theta, sin theta, 0): columns tangential,
+// radial = z x t, vertical (world frame).
 Eigen::Matrix3d doorFrame(double theta) {
   Eigen::Matrix3d r;
   r.col(0) << std::cos(theta), std::sin(theta), 0.0;
@@ -25,8 +26,8 @@ Eigen::Matrix3d doorFrame(double theta) {
   return r;
 }
 
-const Eigen::Vector3d kDoorStiffness(50.0, 800.0, 400.0);  // radial compliant, tangential stiff
-const Eigen::Vector3d kDoorDamping(5.0, 60.0, 40.0);
+const Eigen::Vector3d kDoorStiffness(800.0, 50.0, 400.0);  // tangential stiff, radial compliant
+const Eigen::Vector3d kDoorDamping(60.0, 5.0, 40.0);
 
 TEST(ImpedancePd, ClosedFormInWorldAxes) {
   const ImpedancePd pd(Eigen::Vector3d(100.0, 200.0, 300.0), Eigen::Vector3d(10.0, 20.0, 30.0));
@@ -46,7 +47,7 @@ TEST(ImpedancePd, DoorFrameStiffTangentiallyCompliantRadially) {
   const ImpedancePd pd(kDoorStiffness, kDoorDamping);
   const double theta = 0.6;  // [rad], a non-symmetric rotation: R != R^T
   const Eigen::Matrix3d r = doorFrame(theta);
-  const Eigen::Vector3d radial = r.col(0), tangential = r.col(1);
+  const Eigen::Vector3d tangential = r.col(0), radial = r.col(1);
   const Eigen::Vector3d x(0.7, -0.3, 1.0), zero = Eigen::Vector3d::Zero();
   Eigen::Vector3d f;
 

@@ -43,13 +43,10 @@ TEST(DoorTask, VelocityAndAccelerationAreDerivativesOfThePosition) {
   EXPECT_LT((task.ballVelocity(th, rate) - v_fd.head<2>()).norm(), 1e-8);
 }
 
-TEST(DoorTask, TaskFrameIsARotationWithTheTangentFirst) {
+TEST(DoorTask, ClosedDoorOpensAlongItsNormal) {
   const DoorTask task = started();
-  const Eigen::Matrix3d r = task.taskFrame(0.8);
-  EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 1e-12);
-  EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
-  EXPECT_LT((r.col(0) - task.direction(0.8)).norm(), 1e-12);
   EXPECT_NEAR(task.direction(0.0).x(), 1.0, 1e-12);  // the closed door opens along +x
+  EXPECT_NEAR(task.direction(0.5 * M_PI).y(), 1.0, 1e-12);  // toward the hinge at 90 deg
 }
 
 TEST(DoorTask, AngleReferenceIsTheTimeOptimalProfile) {

@@ -6,7 +6,7 @@
 //   gripper:     p_d = [c^ + r^ u(theta_d), z0] on the ESTIMATED arc (hinge c^, radius r^),
 //                pdot_d = r^ thetadot_d t(theta_d), pddot_d = r^ (thetaddot_d t - thetadot_d^2 u);
 //   v:           the arc tangent t(theta_d) (unit, world, z = 0), the manipulation direction;
-//   task frame:  columns [t, z x t, z] (tangential, radial, vertical) for the PD gains;
+//   task frame:  interaction::taskFrameAlong(t) = [t, z x t, z] (tangential, radial, vertical);
 //   ball:        (option ball_arc) the handle's arc shifted by the ball-to-grasp offset at the
 //                grasp, b_d = p_d,xy - offset0, so that the base follows the door through the
 //                frame (the paper's heavy door); otherwise the ball holds its start.
@@ -58,7 +58,6 @@ class DoorTask {
   Eigen::Vector2d ballPosition(double theta) const;
   Eigen::Vector2d ballVelocity(double theta, double rate) const;
   Eigen::Vector3d direction(double theta) const;  // v = t(theta), unit
-  Eigen::Matrix3d taskFrame(double theta) const;  // [t, z x t, z]
 
   const DoorEkf& ekf() const { return ekf_; }
   const DoorTaskSettings& settings() const { return settings_; }
