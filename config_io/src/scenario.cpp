@@ -70,6 +70,8 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.door_ball_arc = door.boolean("ball_arc");
     s.door_ball_weight = door.numberOr("ball_weight", 0.0, nonNegative());
     s.door_measurement_std = door.numberOr("measurement_std", 1.2e-3, inRange(1e-5, 0.1));
+    s.door_replan_time_constant =
+        door.numberOr("replan_time_constant", s.door_replan_time_constant, inRange(0.0, 100.0));
     s.ee_position_weight = door.number("position_weight", nonNegative());
     s.ee_orientation_weight = door.number("orientation_weight", nonNegative());
     if (door.has("scene")) {

@@ -117,6 +117,7 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
     d.nominal_radius = s.door_nominal_radius;
     d.ball_arc = s.door_ball_arc && robot_->hasOmniwheels();
     d.ekf.measurement_std = s.door_measurement_std;
+    d.replan_time_constant = s.door_replan_time_constant;
     door_.emplace(d);
   }
   task_.emplace(config_.task, *robot_, x_start_, pose0.translation,
@@ -228,6 +229,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   if (diag_.door) {
     diag_.door_desired = door_->desiredAngle();
     diag_.door_estimated = door_->estimatedAngle();
+    diag_.door_remaining = door_->remainingTime();
   }
 
   updateForceEstimate(readings);

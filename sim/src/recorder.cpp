@@ -26,7 +26,8 @@ void Recorder::writeHeaders() {
   log_ << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status"
        << ",f_ee_x,f_ee_y,f_ee_z,env_mass,env_damping,env_stiffness,env_static_force"
        << ",term_feedback,term_adaptive,force_est_x,force_est_y,force_est_z"
-       << ",grasp_force_x,grasp_force_y,grasp_force_z,door_ref_deg,door_est_deg,door_true_deg";
+       << ",grasp_force_x,grasp_force_y,grasp_force_z,door_ref_deg,door_est_deg,door_true_deg,door_"
+          "remaining_s";
   for (int i = 0; i < nv; ++i)
     log_ << ",est_q_" << planning_.dof(i).name;
   for (int i = 0; i < nv; ++i)
@@ -61,7 +62,7 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
        << d.terms.feedback << ',' << d.terms.adaptive << ',' << d.force_applied.x() << ','
        << d.force_applied.y() << ',' << d.force_applied.z() << ',' << grasp_force.x() << ','
        << grasp_force.y() << ',' << grasp_force.z() << ',' << d.door_desired * 180.0 / M_PI << ','
-       << d.door_estimated * 180.0 / M_PI << ',' << door_true_deg;
+       << d.door_estimated * 180.0 / M_PI << ',' << door_true_deg << ',' << d.door_remaining;
   for (int i = 0; i < d.x.size(); ++i)
     log_ << ',' << d.x[i];
   log_ << ',' << control::toString(controller.mode()) << '\n';

@@ -20,6 +20,8 @@ const DoorTaskSettings& checked(const DoorTaskSettings& s) {
   if (!positive(s.target)) throw std::invalid_argument("DoorTask: target must be finite and > 0");
   if (!positive(s.nominal_radius))
     throw std::invalid_argument("DoorTask: nominal_radius must be finite and > 0");
+  if (!std::isfinite(s.replan_time_constant) || s.replan_time_constant < 0.0)
+    throw std::invalid_argument("DoorTask: replan_time_constant must be finite and >= 0");
   return s;
 }
 
@@ -42,7 +44,10 @@ void DoorTask::start(const Eigen::Vector3d& grasp, const Eigen::Vector2d& ball) 
 bool DoorTask::update(double dt, const Eigen::Vector3d& grasp_measured) {
   if (!started_ || !std::isfinite(dt) || dt < 0.0) return false;
   const bool measured = ekf_.step(dt, grasp_measured.head<2>());
-  replanner_.step(dt);
+  if (settings_.replan_time_constant > 0.0)
+    replanner_.stepToward(dt, ekf_.angle(), ekf_.angularRate(), settings_.replan_time_constant);
+  else
+    replanner_.step(dt);
   return measured;
 }
 

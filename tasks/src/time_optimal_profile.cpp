@@ -1,5 +1,6 @@
 #include "aimpc/tasks/time_optimal_profile.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -176,6 +177,18 @@ bool ProfileReplanner::step(double dt) {
   if (!profile_ || !std::isfinite(dt) || dt < 0.0) return false;
   double p, v, a;
   profile_->sample(dt, p, v, a);
+  return replan(p, v, target_, v_max_, a_max_);
+}
+
+bool ProfileReplanner::stepToward(double dt, double p_meas, double v_meas, double tau) {
+  if (!profile_ || !std::isfinite(dt) || dt < 0.0 || !std::isfinite(p_meas) ||
+      !std::isfinite(v_meas) || !std::isfinite(tau) || tau <= 0.0)
+    return false;
+  double p, v, a;
+  profile_->sample(dt, p, v, a);
+  const double gain = std::min(1.0, dt / tau);
+  p += std::clamp(gain * (p_meas - p), -v_max_ * dt, v_max_ * dt);
+  v += std::clamp(gain * (v_meas - v), -a_max_ * dt, a_max_ * dt);
   return replan(p, v, target_, v_max_, a_max_);
 }
 

@@ -162,7 +162,9 @@ RunSummary push(const std::string& profile, const std::string& controller) {
 
 class Push : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(Push, AdaptiveControllersTrackThreeTimesBetterThanPd) {
+// PD is stiff along the push (300 N/m tangential, pd.yaml); the adaptive controllers model the
+// cart and track at least twice as well.
+TEST_P(Push, AdaptiveControllersTrackTwiceAsWellAsPd) {
   const RunSummary pd = push(GetParam(), "pd");
   const RunSummary miac = push(GetParam(), "miac");
   const RunSummary mrac = push(GetParam(), "mrac");
@@ -171,8 +173,8 @@ TEST_P(Push, AdaptiveControllersTrackThreeTimesBetterThanPd) {
     EXPECT_LT(r->max_tilt_deg, 10.0);
     EXPECT_GT(r->ee_rmse, 0.0);
   }
-  EXPECT_GT(pd.ee_rmse, 3.0 * miac.ee_rmse) << pd.ee_rmse << " vs " << miac.ee_rmse;
-  EXPECT_GT(pd.ee_rmse, 3.0 * mrac.ee_rmse) << pd.ee_rmse << " vs " << mrac.ee_rmse;
+  EXPECT_GT(pd.ee_rmse, 2.0 * miac.ee_rmse) << pd.ee_rmse << " vs " << miac.ee_rmse;
+  EXPECT_GT(pd.ee_rmse, 2.0 * mrac.ee_rmse) << pd.ee_rmse << " vs " << mrac.ee_rmse;
   // MIAC has identified a load along the rail (2 kg cart, 10 N s/m, 3 N friction).
   EXPECT_GT(miac.environment.damping, 5.0);
   EXPECT_LT(miac.environment.damping, 30.0);

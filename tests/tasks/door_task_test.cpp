@@ -8,13 +8,15 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <stdexcept>
 
 namespace aimpc::tasks {
 namespace {
 
-DoorTask started() {
+DoorTask started(double replan_time_constant = 0.5) {
   DoorTaskSettings s;
   s.target = 70.0 * M_PI / 180.0;
+  s.replan_time_constant = replan_time_constant;
   DoorTask task(s);
   task.start(Eigen::Vector3d(0.4, 0.0, 1.16), Eigen::Vector2d(0.07, 0.0));
   return task;
@@ -45,12 +47,12 @@ TEST(DoorTask, VelocityAndAccelerationAreDerivativesOfThePosition) {
 
 TEST(DoorTask, ClosedDoorOpensAlongItsNormal) {
   const DoorTask task = started();
-  EXPECT_NEAR(task.direction(0.0).x(), 1.0, 1e-12);  // the closed door opens along +x
+  EXPECT_NEAR(task.direction(0.0).x(), 1.0, 1e-12);         // the closed door opens along +x
   EXPECT_NEAR(task.direction(0.5 * M_PI).y(), 1.0, 1e-12);  // toward the hinge at 90 deg
 }
 
 TEST(DoorTask, AngleReferenceIsTheTimeOptimalProfile) {
-  DoorTask task = started();
+  DoorTask task = started(0.0);  // one fixed plan
   const auto plan = TimeOptimalProfile::plan(0.0, 0.0, 70.0 * M_PI / 180.0, 0.25, 0.25);
   ASSERT_TRUE(plan.has_value());
   const Eigen::Vector3d grasp(0.4, 0.0, 1.16);
@@ -66,6 +68,30 @@ TEST(DoorTask, AngleReferenceIsTheTimeOptimalProfile) {
   EXPECT_NEAR(task.desiredAngle(), 70.0 * M_PI / 180.0, 1e-9);
   EXPECT_NEAR(task.estimatedAngle(), task.desiredAngle(), 0.01);
   EXPECT_FALSE(task.update(0.002, Eigen::Vector3d(NAN, 0.0, 1.0)));  // skipped, no crash
+}
+
+TEST(DoorTask, ReferenceWaitsForADoorThatLags) {
+  // paper IV.B: the profile re-plans from the door measurement. A door that moves at 60 % of
+  // the reference's rate pulls the reference back (the fixed plan would run away) and the
+  // remaining time grows.
+  DoorTask pulled = started(), fixed = started(0.0);
+  double door = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    double th, rate, acc;
+    pulled.angleAhead(0.0, th, rate, acc);
+    door += 0.6 * rate * 0.002;
+    ASSERT_TRUE(pulled.update(0.002, pulled.gripperPosition(door)));
+    fixed.update(0.002, fixed.gripperPosition(0.6 * fixed.desiredAngle()));
+  }
+  const double lag_pulled = pulled.desiredAngle() - pulled.estimatedAngle();
+  const double lag_fixed = fixed.desiredAngle() - fixed.estimatedAngle();
+  EXPECT_GT(lag_pulled, 0.0);  // still ahead: the door is driven on
+  EXPECT_LT(lag_pulled, 0.5 * lag_fixed) << lag_pulled << " vs " << lag_fixed;
+  EXPECT_GT(pulled.remainingTime(), fixed.remainingTime() + 0.5);
+  EXPECT_NEAR(pulled.estimatedAngle(), door, 0.01);
+  DoorTaskSettings bad;
+  bad.replan_time_constant = -1.0;
+  EXPECT_THROW(DoorTask{bad}, std::invalid_argument);
 }
 
 TEST(DoorTask, RejectsBadSettings) {

@@ -445,6 +445,62 @@ TEST(ProfileReplanner, LoweredVelocityLimitBrakesContinuously) {
   EXPECT_NEAR(r.velocity(), 0.8, 1e-12);
 }
 
+TEST(ProfileReplanner, StepTowardAMeasurementOnThePlanIsStep) {
+  ProfileReplanner a(0.25, 0.25), b(0.25, 0.25);
+  ASSERT_TRUE(a.reset(0.0, 0.0, 1.2));
+  ASSERT_TRUE(b.reset(0.0, 0.0, 1.2));
+  for (int k = 0; k < 3000; ++k) {
+    double p, v, acc;
+    a.profile().sample(0.002, p, v, acc);  // the measurement is where the plan goes
+    ASSERT_TRUE(a.stepToward(0.002, p, v, 0.5));
+    ASSERT_TRUE(b.step(0.002));
+    ASSERT_NEAR(a.position(), b.position(), 1e-12) << k;
+    ASSERT_NEAR(a.velocity(), b.velocity(), 1e-12) << k;
+  }
+}
+
+TEST(ProfileReplanner, StepTowardALaggingMeasurementIsBoundedAndWaitsForIt) {
+  const double v_max = 0.25, a_max = 0.25, dt = 0.001, tau = 0.5;
+  ProfileReplanner r(v_max, a_max), fixed(v_max, a_max);
+  ASSERT_TRUE(r.reset(0.0, 0.0, 1.2));
+  ASSERT_TRUE(fixed.reset(0.0, 0.0, 1.2));
+  const double nominal = r.remainingTime();
+  // the measured door moves at half the reference's rate
+  double measured = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double p0 = r.position(), v0 = r.velocity();
+    measured += 0.5 * r.velocity() * dt;
+    ASSERT_TRUE(r.stepToward(dt, measured, 0.5 * r.velocity(), tau));
+    ASSERT_TRUE(fixed.step(dt));
+    // continuous, the rate within v_max and its change within a_max (plus the plan's own)
+    ASSERT_LE(std::abs(r.position() - p0), 2.0 * v_max * dt + 1e-12);
+    ASSERT_LE(std::abs(r.velocity() - v0), 2.0 * a_max * dt + 1e-12);
+  }
+  // pulled back: behind the fixed plan, ahead of the door, and later done
+  EXPECT_LT(r.position(), fixed.position() - 0.02);
+  EXPECT_GT(r.position(), measured);
+  EXPECT_GT(2.0 + r.remainingTime(), nominal + 0.1);
+  // a measurement 1 rad away moves the reference by no more than v_max dt beyond the plan
+  ProfileReplanner far(v_max, a_max);
+  ASSERT_TRUE(far.reset(0.0, 0.0, 1.2));
+  ASSERT_TRUE(far.stepToward(dt, 1.0, 0.0, dt));  // tau = dt: start from the measurement
+  EXPECT_NEAR(far.position(), v_max * dt + 0.5 * a_max * dt * dt, 1e-12);
+}
+
+TEST(ProfileReplanner, StepTowardRejectsInvalidInput) {
+  ProfileReplanner r(0.25, 0.25);
+  EXPECT_FALSE(r.stepToward(0.001, 0.0, 0.0, 0.5));  // before reset
+  ASSERT_TRUE(r.reset(0.0, 0.0, 1.0));
+  for (const auto& [dt, p, v, tau] : std::vector<std::array<double, 4>>{{-0.001, 0.0, 0.0, 0.5},
+                                                                        {0.001, kNaN, 0.0, 0.5},
+                                                                        {0.001, 0.0, kNaN, 0.5},
+                                                                        {0.001, 0.0, 0.0, 0.0},
+                                                                        {0.001, 0.0, 0.0, kNaN}}) {
+    EXPECT_FALSE(r.stepToward(dt, p, v, tau));
+    EXPECT_EQ(r.position(), 0.0);
+  }
+}
+
 TEST(TimeOptimalProfile, PlanSampleAndReplanDoNotAllocate) {
   ProfileReplanner r(0.7, 1.5);
   ASSERT_TRUE(r.reset(0.0, 2.0, -1.0));
@@ -457,6 +513,7 @@ TEST(TimeOptimalProfile, PlanSampleAndReplanDoNotAllocate) {
     p->sample(0.3, pp, v, a);
     sum += pp + v + a;
     r.step(0.005);
+    r.stepToward(0.005, 0.001 * k, 0.1, 0.5);
     r.setTarget(1.0 + 0.001 * k);
   }
   EXPECT_EQ(scope.count(), 0u);

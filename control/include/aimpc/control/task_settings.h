@@ -49,6 +49,8 @@ struct TaskSettings {
   double door_max_rate = 0.25, door_max_acceleration = 0.25;  // [rad/s], [rad/s^2]
   double door_nominal_radius = 0.75;                          // [m] the EKF's prior
   double door_measurement_std = 1.2e-3;  // [m] grasp-point noise the EKF assumes
+  // [s] pull of the re-planned profile toward the EKF's angle and rate (0 = one fixed plan)
+  double door_replan_time_constant = 0.5;
   bool door_ball_arc = true;
   double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
   // lift (paper IV.C): the payload is grasped when the task starts; from lift_start on the

@@ -84,6 +84,7 @@ struct ControllerDiagnostics {
   interaction::InteractionTerms terms;              // PD and adaptive parts along v [N]
   bool door = false;                                // a door task has started
   double door_desired = 0.0, door_estimated = 0.0;  // [rad]
+  double door_remaining = 0.0;                      // [s] the profile's remaining opening time
   bool mpc_updated = false;                         // an MPC update ran in this tick
 };
 

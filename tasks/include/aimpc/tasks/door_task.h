@@ -1,6 +1,7 @@
 // The door-opening task of the paper (section IV.B): references for the MPC and the interaction
 // controller from the door EKF (door_ekf.h) and the time-optimal door-angle profile
-// (time_optimal_profile.h), re-planned every control tick from the previous reference.
+// (time_optimal_profile.h), re-planned every control tick from the EKF's estimated angle and rate
+// (bounded: ProfileReplanner::stepToward, time constant replan_time_constant).
 //   theta_d(t):  the profile from the closed door (0 rad) to `target`, |thetadot_d| <= max_rate,
 //                |thetaddot_d| <= max_acceleration;
 //   gripper:     p_d = [c^ + r^ u(theta_d), z0] on the ESTIMATED arc (hinge c^, radius r^),
@@ -29,6 +30,10 @@ struct DoorTaskSettings {
   int hinge_side = +1;                                    // +1 hinge left of the opening dir.
   Eigen::Vector2d opening_direction = Eigen::Vector2d::UnitX();  // world xy at theta = 0
   bool ball_arc = true;
+  // [s], >= 0: every tick the profile re-plans from its reference pulled toward the EKF's angle
+  // and rate with this time constant (ProfileReplanner::stepToward); 0 = from the previous
+  // reference only, one fixed time plan.
+  double replan_time_constant = 0.5;
   DoorEkf::Settings ekf;
 };
 

@@ -93,10 +93,11 @@ class TimeOptimalProfile {
 
 // Receding-horizon use of TimeOptimalProfile (paper section III.A: the door reference is re-planned
 // every cycle as the EKF refines the target): every step() advances the reference along the
-// current plan and re-plans from that PREVIOUS REFERENCE state (never from a measurement), so p
-// and v are continuous across re-plans and, for a fixed target, the re-planned reference is the
-// single plan (Bellman). The target (and the limits) can change at any time; the change re-plans
-// from the current reference state: p and v stay continuous, a may jump. No allocation.
+// current plan and re-plans from that PREVIOUS REFERENCE state, so p and v are continuous across
+// re-plans and, for a fixed target, the re-planned reference is the single plan (Bellman);
+// stepToward() also pulls that state toward a measurement, within the limits. The target (and the
+// limits) can change at any time; the change re-plans from the current reference state: p and v
+// stay continuous, a may jump. No allocation.
 class ProfileReplanner {
  public:
   // Throws std::invalid_argument when v_max [unit/s] or a_max [unit/s^2] is not finite and > 0.
@@ -114,6 +115,17 @@ class ProfileReplanner {
   // Advances the reference by dt [s] along the current plan and re-plans from the new reference
   // state. False (nothing changed) when dt is not finite or < 0, or before reset().
   bool step(double dt);
+  // Re-plan from a measurement (paper IV.B: the generator "determines the door angle references
+  // and the remaining door-opening time" from "the current door measurements"): advances the
+  // reference by dt [s] as step() does, then pulls its state toward the measured (p_meas [unit],
+  // v_meas [unit/s]) with time constant tau [s] and re-plans from there:
+  //   p += clamp(dt / tau (p_meas - p), +-v_max dt),  v += clamp(dt / tau (v_meas - v), +-a_max
+  //   dt),
+  // so the reference stays continuous, moves toward the measurement no faster than v_max and
+  // changes its rate no faster than a_max (a rate beyond v_max then brakes, phase 0); tau <= dt
+  // starts from the measurement whenever the bounds allow. False (nothing changed) when an
+  // argument is not finite, dt < 0, tau <= 0, or before reset().
+  bool stepToward(double dt, double p_meas, double v_meas, double tau);
 
   bool initialized() const { return profile_.has_value(); }
   double position() const { return p_; }      // reference p [unit]
