@@ -70,6 +70,10 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.door_ball_arc = door.boolean("ball_arc");
     s.door_ball_weight = door.numberOr("ball_weight", 0.0, nonNegative());
     s.door_measurement_std = door.numberOr("measurement_std", 1.2e-3, inRange(1e-5, 0.1));
+    s.door_hinge_side = door.choiceOr("hinge_side", "left", {"left", "right"}) == "left" ? 1 : -1;
+    s.door_direction_from_motion =
+        door.numberOr("direction_from_motion", s.door_direction_from_motion, inRange(0.0, 0.3));
+    s.door_yaw_std = door.numberOr("yaw_std", s.door_yaw_std, inRange(1e-6, 1.0));
     s.door_replan_time_constant =
         door.numberOr("replan_time_constant", s.door_replan_time_constant, inRange(0.0, 100.0));
     s.ee_position_weight = door.number("position_weight", nonNegative());
@@ -89,6 +93,8 @@ sim::Scenario readScenario(const YamlNode& node) {
       opt("hinge_frictionloss", p.hinge_frictionloss, nonNegative());
       opt("hinge_stiffness", p.hinge_stiffness, nonNegative());
       opt("handle_radius", p.handle_radius, greaterThan(0.0));
+      p.hinge_side = o.choiceOr("hinge_side", "left", {"left", "right"}) == "left" ? 1 : -1;
+      p.yaw = o.numberOr("yaw_deg", 0.0, inRange(-60.0, 60.0)) * M_PI / 180.0;
       o.finish();
     }
   }

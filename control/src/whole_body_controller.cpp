@@ -118,6 +118,9 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
     d.ball_arc = s.door_ball_arc && robot_->hasOmniwheels();
     d.ekf.measurement_std = s.door_measurement_std;
     d.replan_time_constant = s.door_replan_time_constant;
+    d.hinge_side = s.door_hinge_side;
+    d.direction_from_motion = s.door_direction_from_motion;
+    d.yaw_std = s.door_yaw_std;
     door_.emplace(d);
   }
   task_.emplace(config_.task, *robot_, x_start_, pose0.translation,
@@ -230,6 +233,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
     diag_.door_desired = door_->desiredAngle();
     diag_.door_estimated = door_->estimatedAngle();
     diag_.door_remaining = door_->remainingTime();
+    diag_.door_yaw = door_->ekf().yaw();
   }
 
   updateForceEstimate(readings);

@@ -101,6 +101,77 @@ double boxRbound(const mjtNum* h) {
   return std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
 }
 
+// Quaternion of M R M for M = diag(1, -1, 1): the rotation seen in the mirror y -> -y.
+void mirrorQuat(mjtNum* q) {
+  q[1] = -q[1];
+  q[3] = -q[3];
+}
+
+// Mirrors the door (hinge_side -1) about the vertical plane through the handle across the leaf,
+// then turns it by yaw about the vertical through the handle (see DoorSceneParameters).
+void placeDoor(mjModel* m, const DoorIds& ids, int hinge_side, double yaw) {
+  const int leaf = ids.leaf, box = ids.box;
+  mjtNum* bpos = m->body_pos + 3 * leaf;
+  mjtNum* bquat = m->body_quat + 4 * leaf;
+  mjtNum handle[3], leaf_y[3];
+  const mjtNum unit_y[3] = {0.0, 1.0, 0.0};
+  mju_rotVecQuat(handle, m->site_pos + 3 * ids.handle_site, bquat);
+  mju_addTo3(handle, bpos);
+  mju_rotVecQuat(leaf_y, unit_y, bquat);
+  if (hinge_side < 0) {
+    // every frame below the leaf: positions y -> -y, rotations M R M; the hinge axis is a
+    // pseudo-vector (a' = -M a), so a positive angle still opens the door away from the robot
+    for (int g = 0; g < m->ngeom; ++g)
+      if (m->geom_bodyid[g] == leaf || m->geom_bodyid[g] == box) {
+        m->geom_pos[3 * g + 1] *= -1.0;
+        mirrorQuat(m->geom_quat + 4 * g);
+      }
+    for (int s = 0; s < m->nsite; ++s)
+      if (m->site_bodyid[s] == leaf || m->site_bodyid[s] == box) {
+        m->site_pos[3 * s + 1] *= -1.0;
+        mirrorQuat(m->site_quat + 4 * s);
+      }
+    for (const int b : {leaf, box}) {
+      m->body_ipos[3 * b + 1] *= -1.0;
+      mirrorQuat(m->body_iquat + 4 * b);
+    }
+    m->body_pos[3 * box + 1] *= -1.0;
+    mirrorQuat(m->body_quat + 4 * box);
+    mjtNum* axis = m->jnt_axis + 3 * ids.hinge;
+    m->jnt_pos[3 * ids.hinge + 1] *= -1.0;
+    axis[0] = -axis[0];
+    axis[2] = -axis[2];
+    // the leaf's origin and the world frame geoms mirror about the plane through the handle
+    // with normal leaf_y (aligned boxes keep their rotation)
+    const auto mirror = [&](mjtNum* p) {
+      mjtNum rel[3];
+      mju_sub3(rel, p, handle);
+      const mjtNum d = mju_dot3(rel, leaf_y);
+      for (int k = 0; k < 3; ++k)
+        p[k] -= 2.0 * d * leaf_y[k];
+    };
+    mirror(bpos);
+    for (const int g : ids.frame_geoms)
+      mirror(m->geom_pos + 3 * g);
+  }
+  if (yaw != 0.0) {
+    mjtNum turn[4];
+    const mjtNum z[3] = {0.0, 0.0, 1.0};
+    mju_axisAngle2Quat(turn, z, yaw);
+    const auto place = [&](mjtNum* p, mjtNum* q) {
+      mjtNum rel[3], rotated[3], q_new[4];
+      mju_sub3(rel, p, handle);
+      mju_rotVecQuat(rotated, rel, turn);
+      mju_add3(p, handle, rotated);
+      mju_mulQuat(q_new, turn, q);
+      mju_copy4(q, q_new);
+    };
+    place(bpos, bquat);
+    for (const int g : ids.frame_geoms)
+      place(m->geom_pos + 3 * g, m->geom_quat + 4 * g);
+  }
+}
+
 // The new world pose of every frame geom (centre, half sizes), computed before any edit.
 struct FrameBox {
   int geom;
@@ -131,6 +202,12 @@ void applyDoorParameters(mjModel* m, const DoorSceneParameters& p) {
   checkValue(p.hinge_frictionloss, "hinge_frictionloss", false);
   checkValue(p.hinge_stiffness, "hinge_stiffness", false);
   checkValue(p.handle_radius, "handle_radius", true);
+  if (p.hinge_side != 1 && p.hinge_side != -1)
+    throw std::invalid_argument(fmt::format(
+        "DoorSceneParameters.hinge_side = {}: must be +1 (left) or -1 (right)", p.hinge_side));
+  if (!std::isfinite(p.yaw) || std::abs(p.yaw) > 0.5 * M_PI)
+    throw std::invalid_argument(
+        fmt::format("DoorSceneParameters.yaw = {}: must be finite and within +-pi/2", p.yaw));
   if (p.box_position && !p.box_position->allFinite())
     throw std::invalid_argument(
         fmt::format("DoorSceneParameters.box_position = ({}, {}, {}): must be finite",
@@ -138,6 +215,14 @@ void applyDoorParameters(mjModel* m, const DoorSceneParameters& p) {
 
   const DoorIds ids = findDoor(m);
   const bool geometry = p.leaf_width || p.leaf_height || p.handle_radius;
+  const bool placed = p.hinge_side != 1 || p.yaw != 0.0;
+  if (placed)
+    for (const int g : ids.frame_geoms)
+      if (m->geom_bodyid[g] != 0 || m->geom_type[g] != mjGEOM_BOX ||
+          !sameRotation(m->geom_quat + 4 * g, m->body_quat + 4 * ids.leaf))
+        throw MujocoError(fmt::format(
+            "door scene: frame geom '{}' must be a world box aligned with the closed leaf",
+            mj_id2name(m, mjOBJ_GEOM, g)));
   const bool leaf_inertia = geometry || p.leaf_mass;
 
   mjtNum* lpos = m->geom_pos + 3 * ids.leaf_geom;
@@ -277,6 +362,7 @@ void applyDoorParameters(mjModel* m, const DoorSceneParameters& p) {
   if (p.hinge_damping) m->dof_damping[ids.dof] = *p.hinge_damping;
   if (p.hinge_frictionloss) m->dof_frictionloss[ids.dof] = *p.hinge_frictionloss;
   if (p.hinge_stiffness) m->jnt_stiffness[ids.hinge] = *p.hinge_stiffness;
+  if (placed) placeDoor(m, ids, p.hinge_side, p.yaw);
 
   // ---- derived constants ----
   for (const int b : {leaf, box}) {

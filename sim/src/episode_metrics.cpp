@@ -66,6 +66,7 @@ void EpisodeMetrics::observeTick(double tau, const control::ControllerDiagnostic
     r_.door_final_error_estimated_deg = s_.door_target_deg - est;
     r_.door_final_error_true_deg = s_.door_target_deg - door_true_deg_;
     r_.door_max_angle_deg = std::max(r_.door_max_angle_deg, door_true_deg_);
+    r_.door_yaw_estimated_deg = diag.door_yaw * 180.0 / M_PI;
   }
   if (s_.task == TaskType::kLift && tau >= -1e-12) {
     const double e = diag.ee_reference.z() - ee_true_.z();

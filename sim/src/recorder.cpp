@@ -122,9 +122,11 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
     extra += fmt::format(
         ",\n  \"door\": {{\"rmse_estimated_deg\": {:.4f}, \"rmse_true_deg\": {:.4f}, "
         "\"final_error_estimated_deg\": {:.4f}, \"final_error_true_deg\": {:.4f}, "
-        "\"max_angle_deg\": {:.4f}, \"frame_contact\": {}}}",
+        "\"max_angle_deg\": {:.4f}, \"frame_contact\": {}, \"yaw_estimated_deg\": {:.4f}, "
+        "\"yaw_true_deg\": {:.4f}}}",
         r.door_rmse_estimated_deg, r.door_rmse_true_deg, r.door_final_error_estimated_deg,
-        r.door_final_error_true_deg, r.door_max_angle_deg, r.frame_contact);
+        r.door_final_error_true_deg, r.door_max_angle_deg, r.frame_contact,
+        r.door_yaw_estimated_deg, o.scenario.door_overrides.yaw * 180.0 / M_PI);
   if (o.scenario.task == TaskType::kLift)
     extra += fmt::format(",\n  \"lift\": {{\"height_rmse_m\": {:.5f}, \"final_error_m\": {:.5f}}}",
                          r.lift_rmse, r.lift_final_error);

@@ -1,6 +1,8 @@
 #include "aimpc/tasks/door_ekf.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -35,6 +37,7 @@ DoorEkf::DoorEkf(const Prior& prior, const Settings& settings)
   require(finitePositive(p.hinge_std), "prior.hinge_std must be finite and > 0");
   require(finitePositive(p.angle_std), "prior.angle_std must be finite and > 0");
   require(finitePositive(p.angular_rate_std), "prior.angular_rate_std must be finite and > 0");
+  require(finitePositive(p.yaw_std), "prior.yaw_std must be finite and > 0");
   const Settings& s = settings_;
   require(finitePositive(s.measurement_std), "settings.measurement_std must be finite and > 0");
   require(finiteNonNegative(s.hinge_random_walk),
@@ -44,32 +47,78 @@ DoorEkf::DoorEkf(const Prior& prior, const Settings& settings)
   require(finiteNonNegative(s.angular_accel_psd),
           "settings.angular_accel_psd must be finite and >= 0");
 
-  n_ = p.opening_direction.normalized();
-  const Eigen::Vector2d left(-n_.y(), n_.x());  // R(+90 deg) n
-  u0_ = -static_cast<double>(p.hinge_side) * left;
-
-  initial_state_ << p.grasp_position - p.radius * u0_, p.radius, p.angle, p.angular_rate;
-  // e = delta_r [-u0; 1] + [delta_c; 0] (see the header).
-  Eigen::Matrix<double, 3, 1> g;
-  g << -u0_, 1.0;
-  initial_covariance_.setZero();
-  initial_covariance_.topLeftCorner<3, 3>() = p.radius_std * p.radius_std * g * g.transpose();
-  initial_covariance_.topLeftCorner<2, 2>() +=
-      p.hinge_std * p.hinge_std * Eigen::Matrix2d::Identity();
-  initial_covariance_(kAngle, kAngle) = p.angle_std * p.angle_std;
-  initial_covariance_(kRate, kRate) = p.angular_rate_std * p.angular_rate_std;
+  require(finiteNonNegative(p.direction_from_motion),
+          "prior.direction_from_motion must be finite and >= 0");
+  grasp_prior_ = p.grasp_position;
   reset();
 }
 
+void DoorEkf::initialize(const Eigen::Vector2d& n, double angle, double rate) {
+  const Prior& p = prior_;
+  n_ = n.normalized();
+  const Eigen::Vector2d left(-n_.y(), n_.x());  // R(+90 deg) n
+  u0_ = -sigma() * left;
+  state_ << p.grasp_position - p.radius * u0_, p.radius, angle, rate, 0.0;
+  // e = delta_r a + delta_psi b + [delta_c; 0; 0] over (c, r, psi) (see the header).
+  State a = State::Zero(), b = State::Zero();
+  a << -u0_, 1.0, 0.0, 0.0, 0.0;
+  b << -sigma() * p.radius * n_, 0.0, 0.0, 0.0, 1.0;
+  covariance_ =
+      p.radius_std * p.radius_std * a * a.transpose() + p.yaw_std * p.yaw_std * b * b.transpose();
+  covariance_.topLeftCorner<2, 2>() += p.hinge_std * p.hinge_std * Eigen::Matrix2d::Identity();
+  covariance_(kAngle, kAngle) = p.angle_std * p.angle_std;
+  covariance_(kRate, kRate) = p.angular_rate_std * p.angular_rate_std;
+}
+
 void DoorEkf::reset() {
-  state_ = initial_state_;
-  covariance_ = initial_covariance_;
+  prior_.grasp_position = grasp_prior_;
+  initialize(prior_.opening_direction, prior_.angle, prior_.angular_rate);
+  window_.fill(Eigen::Vector2d::Zero());
+  start_sum_.setZero();
+  window_sum_.setZero();
+  motion_count_ = 0;
+  yaw_offset_ = 0.0;
+  direction_found_ = prior_.direction_from_motion <= 0.0;
   last_innovation_.setZero();
   skipped_non_finite_ = 0;
 }
 
+void DoorEkf::directionFromMotion(const Eigen::Vector2d& z) {
+  if (direction_found_) return;
+  // mean of the first kMotionWindow measurements (the door at rest) and of the latest ones
+  const int slot = static_cast<int>(motion_count_ % kMotionWindow);
+  if (motion_count_ < kMotionWindow) start_sum_ += z;
+  window_sum_ += z - window_[slot];
+  window_[slot] = z;
+  ++motion_count_;
+  if (motion_count_ < 2 * kMotionWindow) return;
+  const Eigen::Vector2d start = start_sum_ / kMotionWindow;
+  const Eigen::Vector2d d = window_sum_ / kMotionWindow - start;
+  const double chord = d.norm();
+  if (!(chord >= prior_.direction_from_motion)) return;
+  // the chord from the closed handle turns toward the hinge by half its arc angle
+  const auto arcAngle = [&](double length) {
+    return 2.0 * std::asin(std::min(1.0, length / (2.0 * prior_.radius)));
+  };
+  const Eigen::Vector2d n = Eigen::Rotation2Dd(-sigma() * 0.5 * arcAngle(chord)) * (d / chord);
+  const Eigen::Vector2d n_prior = prior_.opening_direction.normalized();
+  yaw_offset_ = std::atan2(n_prior.x() * n.y() - n_prior.y() * n.x(), n_prior.dot(n));
+  const double rate = angularRate();
+  prior_.grasp_position = start;
+  initialize(n, arcAngle((z - start).norm()), rate);
+  direction_found_ = true;
+}
+
+Eigen::Vector2d DoorEkf::leafDirectionAt(double phi) const {
+  return std::cos(phi) * u0_ + std::sin(phi) * n_;
+}
+
+Eigen::Vector2d DoorEkf::tangentAt(double phi) const {
+  return -std::sin(phi) * u0_ + std::cos(phi) * n_;
+}
+
 Eigen::Vector2d DoorEkf::leafDirection(double theta) const {
-  return std::cos(theta) * u0_ + std::sin(theta) * n_;
+  return leafDirectionAt(theta + sigma() * state_[kYaw]);
 }
 
 Eigen::Vector2d DoorEkf::handlePosition(double theta) const {
@@ -77,19 +126,21 @@ Eigen::Vector2d DoorEkf::handlePosition(double theta) const {
 }
 
 Eigen::Vector2d DoorEkf::openingTangent(double theta) const {
-  return -std::sin(theta) * u0_ + std::cos(theta) * n_;
+  return tangentAt(theta + sigma() * state_[kYaw]);
 }
 
 Eigen::Vector2d DoorEkf::measurementFunction(const State& s) const {
-  return s.head<2>() + s[kRadius] * leafDirection(s[kAngle]);
+  return s.head<2>() + s[kRadius] * leafDirectionAt(s[kAngle] + sigma() * s[kYaw]);
 }
 
 DoorEkf::MeasurementJacobian DoorEkf::measurementJacobian(const State& s) const {
+  const double phi = s[kAngle] + sigma() * s[kYaw];
   MeasurementJacobian h;
   h.leftCols<2>().setIdentity();
-  h.col(kRadius) = leafDirection(s[kAngle]);
-  h.col(kAngle) = s[kRadius] * openingTangent(s[kAngle]);
+  h.col(kRadius) = leafDirectionAt(phi);
+  h.col(kAngle) = s[kRadius] * tangentAt(phi);
   h.col(kRate).setZero();
+  h.col(kYaw) = sigma() * h.col(kAngle);
   return h;
 }
 
@@ -100,11 +151,12 @@ bool DoorEkf::predict(double dt) {
   // P <- F P F^T + Q with F = I + dt e_theta e_thetadot^T, written out (no temporaries of F).
   Covariance p = covariance_;
   p.row(kAngle) += dt * covariance_.row(kRate);
-  const Eigen::Matrix<double, 5, 1> col_rate = p.col(kRate);
+  const State col_rate = p.col(kRate);
   p.col(kAngle) += dt * col_rate;
   p(kHingeX, kHingeX) += s.hinge_random_walk * dt;
   p(kHingeY, kHingeY) += s.hinge_random_walk * dt;
   p(kRadius, kRadius) += s.radius_random_walk * dt;
+  p(kYaw, kYaw) += s.hinge_random_walk * dt;
   const double qa = s.angular_accel_psd;
   p(kAngle, kAngle) += qa * dt * dt * dt / 3.0;
   p(kAngle, kRate) += qa * dt * dt / 2.0;
@@ -122,19 +174,24 @@ bool DoorEkf::update(const Eigen::Vector2d& z) {
   const MeasurementJacobian h = measurementJacobian(state_);
   const Eigen::Vector2d y = z - measurementFunction(state_);
   const double r = settings_.measurement_std * settings_.measurement_std;
-  const Eigen::Matrix<double, 5, 2> pht = covariance_ * h.transpose();
+  const Eigen::Matrix<double, kStateSize, 2> pht = covariance_ * h.transpose();
   const Eigen::Matrix2d innovation_cov = h * pht + r * Eigen::Matrix2d::Identity();
   const Eigen::Matrix2d s_inv = innovation_cov.inverse();
   if (!y.allFinite() || !s_inv.allFinite()) {
     ++skipped_non_finite_;
     return false;
   }
-  const Eigen::Matrix<double, 5, 2> k = pht * s_inv;
+  Eigen::Matrix<double, kStateSize, 2> k = pht * s_inv;
+  if (!direction_found_) {  // the geometry waits for the direction (a consider filter)
+    k.topRows<3>().setZero();
+    k.row(kYaw).setZero();
+  }
   const Covariance a = Covariance::Identity() - k * h;
   const Covariance joseph = a * covariance_ * a.transpose() + r * k * k.transpose();
   state_ += k * y;
   covariance_ = 0.5 * (joseph + joseph.transpose());
   last_innovation_ = y;
+  directionFromMotion(z);
   return true;
 }
 

@@ -12,6 +12,8 @@ DoorEkf::Prior prior(const DoorTaskSettings& s, const Eigen::Vector2d& grasp) {
   p.opening_direction = s.opening_direction;
   p.hinge_side = s.hinge_side;
   p.radius = s.nominal_radius;
+  p.direction_from_motion = s.direction_from_motion;
+  p.yaw_std = s.yaw_std;
   return p;
 }
 

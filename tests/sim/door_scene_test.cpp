@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aimpc/sim/mujoco_handle.h"
@@ -327,6 +328,12 @@ TEST(DoorScene, RejectsBadValuesNamingTheFieldAndChangesNothing) {
   p = {};
   p.leaf_height = 1.0;  // below the 1.16 m handle
   EXPECT_NE(message(p).find("leaf_height"), std::string::npos) << message(p);
+  p = {};
+  p.hinge_side = 0;
+  EXPECT_NE(message(p).find("hinge_side"), std::string::npos) << message(p);
+  p = {};
+  p.yaw = 2.0;  // beyond +-pi/2
+  EXPECT_NE(message(p).find("yaw"), std::string::npos) << message(p);
   EXPECT_DOUBLE_EQ(m->dof_damping[dof], 18.0);
   const int slab = mj_name2id(m.get(), mjOBJ_GEOM, "door_leaf_geom");
   EXPECT_DOUBLE_EQ(m->geom_size[3 * slab + 2], 1.0);
@@ -374,6 +381,57 @@ TEST(DoorScene, TruthIsHingeQposAndBodyPosition) {
     EXPECT_NEAR(t.handle.y(), t.hinge.y() - 0.75 * std::cos(angle), 1e-12);
     EXPECT_NEAR(t.handle.z(), 1.16, 1e-12);
   }
+}
+
+// A placed door (sim::DoorSceneParameters::hinge_side, yaw) is door.xml mirrored across the leaf
+// and turned about the handle: the handle stays at the gripper, the hinge, the handle's arc and
+// every frame geom are the nominal ones under that map, opening is still theta > 0 away from the
+// robot, and the hinge inertia is unchanged (the mass moved with the leaf).
+TEST(DoorScene, PlacedDoorIsTheNominalDoorMirroredAndTurnedAboutTheHandle) {
+  MjModelPtr nominal = loadModel(doorModelPath());
+  const int frame_post = mj_name2id(nominal.get(), mjOBJ_GEOM, "door_frame_post_right");
+  const Eigen::Vector3d handle0(0.402, 0.0, 1.16);
+  const double inertia0 = hingeInertia(nominal.get());
+  for (const auto& [side, yaw_deg] :
+       std::vector<std::pair<int, double>>{{-1, 0.0}, {1, 25.0}, {-1, -25.0}}) {
+    MjModelPtr m = loadModel(doorModelPath());
+    DoorSceneParameters p;
+    p.hinge_side = side;
+    p.yaw = yaw_deg * kPi / 180.0;
+    applyDoorParameters(m.get(), p);
+    const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+    // nominal point -> placed point: mirror y about the handle, then turn about it
+    const auto place = [&](const Eigen::Vector3d& q) {
+      const double dx = q.x() - handle0.x(), dy = side * (q.y() - handle0.y());
+      return Eigen::Vector3d(handle0.x() + c * dx - s * dy, handle0.y() + s * dx + c * dy, q.z());
+    };
+    MjDataPtr d = makeData(m.get());
+    setStart(m.get(), d.get());
+    const int j = mj_name2id(m.get(), mjOBJ_JOINT, "door_hinge");
+    const std::string what = "side " + std::to_string(side) + " yaw " + std::to_string(yaw_deg);
+    for (const double angle : {0.0, 0.5, 1.2}) {
+      d->qpos[m->jnt_qposadr[j]] = angle;
+      mj_forward(m.get(), d.get());
+      const DoorTruth t = doorTruth(m.get(), d.get());
+      const Eigen::Vector3d expected = place(
+          Eigen::Vector3d(0.402 + 0.75 * std::sin(angle), 0.75 - 0.75 * std::cos(angle), 1.16));
+      EXPECT_LT((t.handle - expected).norm(), 1e-9) << what << " angle " << angle;
+      EXPECT_LT((t.hinge - place(Eigen::Vector3d(0.402, 0.75, 0.0)).head<2>()).norm(), 1e-9)
+          << what;
+      EXPECT_NEAR(t.radius, 0.75, 1e-9) << what;
+    }
+    const Eigen::Vector3d post(nominal->geom_pos + 3 * frame_post);
+    EXPECT_LT((Eigen::Vector3d(m->geom_pos + 3 * frame_post) - place(post)).norm(), 1e-9) << what;
+    EXPECT_NEAR(hingeInertia(m.get()), inertia0, 1e-9 * inertia0) << what;
+  }
+}
+
+TEST(DoorScene, TurnedDoorNeedsTheLightDoorsForce) {
+  MjModelPtr m = loadModel(doorModelPath());
+  DoorSceneParameters p;
+  p.yaw = 25.0 * kPi / 180.0;
+  applyDoorParameters(m.get(), p);
+  expectOpens("light turned 25 deg", m.get(), 10.0, 15.0);
 }
 
 TEST(DoorScene, FrameContactsOnlyWhenTheRobotHitsThePost) {

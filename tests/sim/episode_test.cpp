@@ -8,6 +8,9 @@
 #include <iostream>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "aimpc/config/controller_settings.h"
 #include "aimpc/config/mpc_settings.h"
@@ -218,6 +221,27 @@ TEST(Door, LightDoorOpensWithMracTwiceAsWellAsPd) {
   // the light door needs 10-15 N at the handle (models/truth/door.xml)
   EXPECT_GT(mrac.grasp_force_mean, 8.0);
   EXPECT_LT(mrac.grasp_force_mean, 20.0);
+}
+
+// Door pose and hinge side are task inputs (issue 11): the truth door turned by +25 deg (hinge
+// left), by -25 deg with the hinge on the right, and right-hinged square; the robot knows only
+// the hinge side and a nominal radius, the EKF takes the opening direction from the first 4 cm
+// of motion. MRAC opens each to 70 deg within 1 deg, and the EKF finds the yaw within 1 deg.
+TEST(Door, TurnedAndRightHingedDoorsOpenFromARoughPrior) {
+  for (const auto& [side, yaw_deg] :
+       std::vector<std::pair<int, double>>{{1, 25.0}, {-1, -25.0}, {-1, 0.0}}) {
+    RunOptions o = options("door_light", "sim", "mrac");
+    o.scenario.door_overrides.hinge_side = side;
+    o.scenario.door_overrides.yaw = yaw_deg * M_PI / 180.0;
+    o.scenario.door_hinge_side = side;
+    const RunSummary r = run(o);
+    const std::string what = "side " + std::to_string(side) + " yaw " + std::to_string(yaw_deg);
+    ASSERT_TRUE(r.succeeded()) << what << ": " << r.fault;
+    EXPECT_FALSE(r.frame_contact) << what;
+    EXPECT_LT(std::abs(r.door_final_error_true_deg), 1.0) << what;
+    EXPECT_LT(r.door_rmse_true_deg, 1.5) << what;
+    EXPECT_NEAR(r.door_yaw_estimated_deg, yaw_deg, 1.0) << what;
+  }
 }
 
 }  // namespace

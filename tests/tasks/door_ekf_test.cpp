@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
@@ -27,6 +29,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "allocation_counter.h"
@@ -218,9 +221,13 @@ TEST(DoorEkf, SceneConventionAndPrior) {
   // Prior covariance: the radius error moves the hinge along the leaf with it.
   const DoorEkf::Covariance& p = ekf.covariance();
   const double sr2 = prior.radius_std * prior.radius_std, sc2 = prior.hinge_std * prior.hinge_std;
+  const double sy2 = prior.yaw_std * prior.yaw_std;
   EXPECT_NEAR(p(DoorEkf::kRadius, DoorEkf::kRadius), sr2, 1e-15);
   EXPECT_NEAR(p(DoorEkf::kHingeY, DoorEkf::kRadius), sr2, 1e-15);  // -u0 = +y
-  EXPECT_NEAR(p(DoorEkf::kHingeX, DoorEkf::kHingeX), sc2, 1e-15);
+  EXPECT_NEAR(p(DoorEkf::kHingeX, DoorEkf::kHingeX), sc2 + 0.85 * 0.85 * sy2, 1e-15);
+  // and the yaw error turns the hinge about the grasp point: c moves along -sigma r0 n = -x
+  EXPECT_NEAR(p(DoorEkf::kYaw, DoorEkf::kYaw), sy2, 1e-15);
+  EXPECT_NEAR(p(DoorEkf::kHingeX, DoorEkf::kYaw), -0.85 * sy2, 1e-15);
   EXPECT_NEAR(p(DoorEkf::kHingeY, DoorEkf::kHingeY), sr2 + sc2, 1e-15);
   EXPECT_TRUE(symmetricPositiveDefinite(p));
 
@@ -247,10 +254,11 @@ TEST(DoorEkf, MeasurementJacobianMatchesCentralDifferences) {
     const DoorEkf ekf(prior);
     for (int trial = 0; trial < 50; ++trial) {
       DoorEkf::State s;
-      s << unit(rng), unit(rng), 0.75 + 0.3 * unit(rng), 1.5 * unit(rng), unit(rng);
+      s << unit(rng), unit(rng), 0.75 + 0.3 * unit(rng), 1.5 * unit(rng), unit(rng),
+          0.5 * unit(rng);
       const DoorEkf::MeasurementJacobian h = ekf.measurementJacobian(s);
       const double eps = 1e-6;
-      for (int j = 0; j < 5; ++j) {
+      for (int j = 0; j < DoorEkf::kStateSize; ++j) {
         DoorEkf::State sp = s, sm = s;
         sp[j] += eps;
         sm[j] -= eps;
@@ -429,6 +437,52 @@ TEST(DoorEkf, AttainsTheCramerRaoBound) {
   }
 }
 
+// A door turned by psi about the grasp point (hinge on either side), from a prior that knows
+// neither the yaw nor the radius (10 cm off): the EKF takes the opening direction from the first
+// 4 cm of motion (then sigma_psi = 0.05 rad) and ends within 1 deg (angle, yaw) and 1 cm (radius,
+// hinge).
+TEST(DoorEkf, FindsTheYawOfATurnedDoor) {
+  for (int side : {1, -1})
+    for (double yaw_deg : {25.0, -25.0, 0.0}) {
+      const TrueDoor straight{Eigen::Vector2d(0.8, side * 0.75), 0.75, side};
+      const double psi = yaw_deg * kDeg;
+      const Eigen::Rotation2Dd turn(psi);
+      const Eigen::Vector2d g = straight.grasp();
+      const auto handle = [&](double th) {
+        return Eigen::Vector2d(g + turn * (straight.handle(th) - g));
+      };
+      const Eigen::Vector2d hinge = g + turn * (straight.hinge - g);
+      DoorEkf::Prior prior = priorFor(straight, 0.85);
+      prior.yaw_std = 0.05;
+      prior.direction_from_motion = 0.04;
+      DoorEkf ekf(prior);
+      std::mt19937 rng(11u);
+      std::normal_distribution<double> noise(0.0, 0.002);
+      double angle_error_at_20 = kNaN;
+      for (int k = 0; k <= 7000; ++k) {
+        const double theta = timeOptimalAngle(k * 0.001);
+        if (k > 0) {
+          ASSERT_TRUE(ekf.predict(0.001));
+        }
+        ASSERT_TRUE(ekf.update(handle(theta) + Eigen::Vector2d(noise(rng), noise(rng))));
+        if (std::isnan(angle_error_at_20) && theta >= 20.0 * kDeg)
+          angle_error_at_20 = std::abs(ekf.angle() - theta) / kDeg;
+      }
+      const std::string what = "side " + std::to_string(side) + ", yaw " + std::to_string(yaw_deg);
+      EXPECT_LT(angle_error_at_20, 2.0) << what;
+      EXPECT_NEAR(ekf.yaw() / kDeg, yaw_deg, 1.0) << what;
+      EXPECT_NEAR(ekf.angle() / kDeg, 70.0, 1.0) << what;
+      EXPECT_NEAR(ekf.radius(), 0.75, 0.01) << what;
+      EXPECT_LT((ekf.hinge() - hinge).norm(), 0.01) << what;
+      EXPECT_LT((ekf.openingTangent() -
+                 (handle(70.0 * kDeg + 1e-6) - handle(70.0 * kDeg - 1e-6)).normalized())
+                    .norm(),
+                0.02)
+          << what;
+      EXPECT_TRUE(symmetricPositiveDefinite(ekf.covariance()));
+    }
+}
+
 // The time update is the documented process model: s_theta += thetadot dt and
 // P = F P F^T + Q with F = I + dt e_theta e_thetadot^T and Q of door_ekf.h, built here explicitly.
 TEST(DoorEkf, PredictionMatchesTheProcessModel) {
@@ -454,6 +508,7 @@ TEST(DoorEkf, PredictionMatchesTheProcessModel) {
   q(3, 3) = 0.7 * dt * dt * dt / 3.0;
   q(3, 4) = q(4, 3) = 0.7 * dt * dt / 2.0;
   q(4, 4) = 0.7 * dt;
+  q(5, 5) = 2e-6 * dt;  // the yaw's random walk is the hinge's
   const DoorEkf::Covariance expected = f * p * f.transpose() + q;
   EXPECT_LT((ekf.covariance() - expected).norm(), 1e-15 * (1.0 + expected.norm()));
   DoorEkf::State expected_state = s;

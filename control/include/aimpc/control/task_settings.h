@@ -49,6 +49,13 @@ struct TaskSettings {
   double door_max_rate = 0.25, door_max_acceleration = 0.25;  // [rad/s], [rad/s^2]
   double door_nominal_radius = 0.75;                          // [m] the EKF's prior
   double door_measurement_std = 1.2e-3;  // [m] grasp-point noise the EKF assumes
+  // The task's rough prior of the door: the hinge side (+1 on the robot's left, -1 right; the
+  // door opens away from the robot, along its heading), the distance [m] of first motion from
+  // which the EKF takes the opening direction (0 = the heading is the door's normal), and the
+  // EKF's yaw standard deviation [rad] around that direction.
+  int door_hinge_side = +1;
+  double door_direction_from_motion = 0.04;
+  double door_yaw_std = 0.05;
   // [s] pull of the re-planned profile toward the EKF's angle and rate (0 = one fixed plan)
   double door_replan_time_constant = 0.5;
   bool door_ball_arc = true;

@@ -85,7 +85,8 @@ struct ControllerDiagnostics {
   bool door = false;                                // a door task has started
   double door_desired = 0.0, door_estimated = 0.0;  // [rad]
   double door_remaining = 0.0;                      // [s] the profile's remaining opening time
-  bool mpc_updated = false;                         // an MPC update ran in this tick
+  double door_yaw = 0.0;     // [rad] the EKF's door yaw against the robot's prior
+  bool mpc_updated = false;  // an MPC update ran in this tick
 };
 
 // The planning state of the task's initial pose (named dofs set, the rest 0, at rest). Throws

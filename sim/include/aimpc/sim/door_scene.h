@@ -51,6 +51,13 @@ struct DoorSceneParameters {
   // hinge, the leaf (with its box) and the frame opening move along the closed leaf's y axis
   // by r_new - r_old, so the handle ends up r_new from the hinge edge.
   std::optional<double> handle_radius;
+  // Placement of the whole door (leaf, box, handle and frame) after the edits above, about the
+  // vertical line through the closed door's handle, so that the handle stays at the gripper:
+  // hinge_side -1 mirrors the door (hinge on the robot's right, the leaf frame's -y; it still
+  // opens away from the robot, theta > 0), +1 keeps door.xml's left hinge; then yaw [rad] turns
+  // it counterclockwise about z. Both need the frame geoms aligned with the closed leaf.
+  int hinge_side = +1;
+  double yaw = 0.0;
 };
 
 // door.xml as compiled: the light door (1.5 kg box, hinge damping 18 N m s/rad, frictionloss

@@ -69,6 +69,7 @@ struct RunSummary {
   double door_rmse_estimated_deg = 0.0, door_rmse_true_deg = 0.0;
   double door_final_error_estimated_deg = 0.0, door_final_error_true_deg = 0.0;
   double door_max_angle_deg = 0.0;
+  double door_yaw_estimated_deg = 0.0;  // the EKF's door yaw at the end (true: the scene's)
   bool frame_contact = false;
   // lift: grasp-point height error (reference minus true) RMSE and at the end [m]
   double lift_rmse = 0.0, lift_final_error = 0.0;

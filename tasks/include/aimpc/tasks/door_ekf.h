@@ -2,35 +2,42 @@
 // Opening": an EKF estimates the door radius, angle and hinge position, which re-plan the
 // time-optimal door-angle reference; DESIGN.md section 8).
 //
-// State (5):  s = [c_x, c_y, r, theta, thetadot]
+// State (6):  s = [c_x, c_y, r, theta, thetadot, psi]
 //   c = hinge position in the world xy plane [m], r = handle radius (hinge axis to the grasp
-//   point) [m], theta = door opening angle [rad] (0 = closed), thetadot [rad/s].
-// Door geometry (fixed at construction from the prior, world xy, unit vectors):
+//   point) [m], theta = door opening angle [rad] (0 = closed), thetadot [rad/s], psi = yaw of
+//   the door against the prior [rad] (the whole door turned counterclockwise about z by psi).
+// Door geometry of the prior (fixed at construction, world xy, unit vectors):
 //   n  = opening direction: the direction the handle moves at theta = 0 (normal to the closed
 //        leaf, pointing away from the robot for a door pushed open);
 //   u0 = closed-leaf direction from the hinge to the handle, u0 = -hinge_side * R(+90 deg) n, i.e.
 //        the hinge lies on the left of n (hinge_side = +1) or on its right (hinge_side = -1).
+// Opening by theta turns the leaf by sigma theta in the world (sigma = hinge_side), so the door
+// turned by psi has its leaf at phi = theta + sigma psi in the prior's frame:
+//   u(phi) = cos(phi) u0 + sin(phi) n,  t(phi) = du/dphi = -sin(phi) u0 + cos(phi) n
+//   (t: the unit tangent of the arc, pointing in the opening direction).
 // Measurement (2): the gripper's planar world position [m]
-//   z = h(s) + w,  h(s) = c + r u(theta),  u(theta) = cos(theta) u0 + sin(theta) n,
-//   w ~ N(0, sigma_z^2 I2);
-//   H = dh/ds = [I2, u(theta), r t(theta), 0],
-//   t(theta) = du/dtheta = -sin(theta) u0 + cos(theta) n  (the unit tangent of the arc, pointing
-//   in the opening direction).
+//   z = h(s) + w,  h(s) = c + r u(theta + sigma psi),  w ~ N(0, sigma_z^2 I2);
+//   H = dh/ds = [I2, u(phi), r t(phi), 0, sigma r t(phi)].
+// theta and psi enter h only through phi: the filter separates them through the prior (the door
+// is closed when grasped, theta0 +- sigma_theta) and the process model (psi is static). A yaw
+// error delta psi shows, at opening angle theta, as a radial offset r theta delta psi of the
+// handle, so the direction of the first centimetres of motion fixes the yaw.
 // Scene convention (robot faces +x, closed leaf in a plane x = const, hinge on the robot's left,
 // door opens away from the robot): n = (1, 0), hinge_side = +1, u0 = (0, -1), hence
 //   handle(theta) = c + r [sin(theta), -cos(theta)],  tangent = [cos(theta), sin(theta)].
 // Process model over dt [s]: theta += thetadot dt (constant rate), thetadot driven by white
 // angular acceleration (PSD q_a), c and r random walks (PSDs q_c, q_r):
-//   F = I5 with F(theta, thetadot) = dt;
-//   Q = diag(q_c dt, q_c dt, q_r dt, .) with the (theta, thetadot) block
+//   F = I6 with F(theta, thetadot) = dt;
+//   Q = diag(q_c dt, q_c dt, q_r dt, ., ., q_c dt) with the (theta, thetadot) block
 //       q_a [dt^3/3, dt^2/2; dt^2/2, dt].
 // Prior from the grasp pose (door closed): the hinge is c0 = g - r0 u0 (g the measured grasp
-// position, r0 the nominal radius), theta0 = 0 (configurable). Its covariance encodes that an
-// error of the radius moves the hinge along the leaf with it (the grasp point is measured):
-//   e = [c - c0; r - r0] = delta_r [-u0; 1] + [delta_c; 0],
-//   delta_r ~ N(0, sigma_r^2),  delta_c ~ N(0, sigma_c^2 I2):
-//   P0(c, r) = sigma_r^2 [u0 u0^T, -u0; -u0^T, 1] + sigma_c^2 diag(1, 1, 0),
-//   P0(theta, thetadot) = diag(sigma_theta^2, sigma_thetadot^2), uncorrelated with (c, r).
+// position, r0 the nominal radius), theta0 = 0 (configurable), psi0 = 0. Its covariance encodes
+// that the grasp point is measured: an error of the radius moves the hinge along the leaf, and
+// a yaw error turns the hinge about the grasp point:
+//   e = [c - c0; r - r0; psi] = delta_r [-u0; 1; 0] + delta_psi [-sigma r0 t0; 0; 1]
+//       + [delta_c; 0; 0],   t0 = t(0) = n,
+//   delta_r ~ N(0, sigma_r^2),  delta_psi ~ N(0, sigma_psi^2),  delta_c ~ N(0, sigma_c^2 I2),
+//   P0(theta, thetadot) = diag(sigma_theta^2, sigma_thetadot^2), uncorrelated with the rest.
 // Update: K = P H^T (H P H^T + R)^-1, s += K (z - h(s)), Joseph form
 //   P = (I - K H) P (I - K H)^T + K R K^T, then P = (P + P^T) / 2 (exactly symmetric).
 // A non-finite measurement (or innovation covariance) skips the update and returns false; the
@@ -42,7 +49,7 @@
 // off):
 //   sigma_z = 2 mm; q_c = q_r = 1e-10 m^2/s (the geometry is static; 1e-8 m^2/s already lets c
 //   and r drift by 0.2 mm in 2 s and raises sigma_r at 20 deg from 8.5 to 10.3 mm, see below);
-//   q_a = 0.01 rad^2/s^3; sigma_r = 0.15 m; sigma_c = 0.03 m; sigma_theta = 0.01 rad;
+//   q_a = 0.01 rad^2/s^3; sigma_r = 0.15 m; sigma_c = 0.03 m; sigma_theta = sigma_psi = 0.01 rad;
 //   sigma_thetadot = 0.05 rad/s.
 // Information limit: only the radial component of z carries information on (c, r) (the
 // tangential one is used up by theta), and the radius shows only through the sagitta
@@ -56,16 +63,18 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 
 namespace aimpc::tasks {
 
 class DoorEkf {
  public:
-  using State = Eigen::Matrix<double, 5, 1>;
-  using Covariance = Eigen::Matrix<double, 5, 5>;
-  using MeasurementJacobian = Eigen::Matrix<double, 2, 5>;
-  enum Index : int { kHingeX = 0, kHingeY = 1, kRadius = 2, kAngle = 3, kRate = 4 };
+  static constexpr int kStateSize = 6;
+  using State = Eigen::Matrix<double, kStateSize, 1>;
+  using Covariance = Eigen::Matrix<double, kStateSize, kStateSize>;
+  using MeasurementJacobian = Eigen::Matrix<double, 2, kStateSize>;
+  enum Index : int { kHingeX = 0, kHingeY = 1, kRadius = 2, kAngle = 3, kRate = 4, kYaw = 5 };
 
   struct Prior {
     Eigen::Vector2d grasp_position = Eigen::Vector2d::Zero();  // measured handle, world xy [m]
@@ -80,11 +89,22 @@ class DoorEkf {
     double hinge_std = 0.03;         // sigma_c [m], > 0, extra isotropic hinge uncertainty
     double angle_std = 0.01;         // sigma_theta [rad], > 0
     double angular_rate_std = 0.05;  // sigma_thetadot [rad/s], > 0
+    // sigma_psi [rad], > 0: how well n is known (1e-6: the door's plane is known).
+    double yaw_std = 1e-6;
+    // [m], >= 0: 0 trusts opening_direction (up to yaw_std). > 0: the door's yaw is unknown;
+    // once the mean of the latest 50 measurements is this far from the mean of the first 50
+    // (the closed door), the filter restarts from that chord: n = its direction turned back by
+    // half its arc angle, grasp_position = the first mean, theta = the arc angle of the latest
+    // measurement, the current rate (a rough prior: the robot knows the hinge side, not where).
+    // Until then the updates correct only theta and thetadot (the gain's rows of c, r and psi
+    // are zero; the Joseph form keeps P consistent): motion off the prior's tangent would
+    // otherwise be explained by a shrinking radius.
+    double direction_from_motion = 0.0;
   };
 
   struct Settings {
     double measurement_std = 0.002;     // sigma_z per world axis [m], > 0
-    double hinge_random_walk = 1e-10;   // q_c [m^2/s], >= 0
+    double hinge_random_walk = 1e-10;   // q_c [m^2/s], >= 0 (also the yaw's, [rad^2/s])
     double radius_random_walk = 1e-10;  // q_r [m^2/s], >= 0
     double angular_accel_psd = 0.01;    // q_a [rad^2/s^3], >= 0
   };
@@ -111,6 +131,12 @@ class DoorEkf {
   double radius() const { return state_[kRadius]; }           // r [m]
   double angle() const { return state_[kAngle]; }             // theta [rad]
   double angularRate() const { return state_[kRate]; }        // thetadot [rad/s]
+  // psi [rad] against the prior's opening direction (after a restart from the motion: the
+  // restart's direction's yaw plus the state's).
+  double yaw() const { return yaw_offset_ + state_[kYaw]; }
+  // The opening direction has been taken from the motion (always true when
+  // direction_from_motion = 0).
+  bool directionFound() const { return direction_found_; }
 
   // Estimated handle position c + r u(theta) [m] at the current angle / at a given angle [rad]
   // (references on the estimated arc).
@@ -120,7 +146,7 @@ class DoorEkf {
   // direction) at the current angle / at a given angle [rad].
   Eigen::Vector2d openingTangent() const { return openingTangent(angle()); }
   Eigen::Vector2d openingTangent(double theta) const;
-  // Unit vector from the hinge to the handle, u(theta), at the current angle.
+  // Unit vector from the hinge to the handle, u(theta + sigma psi), at the current angle.
   Eigen::Vector2d radialDirection() const { return leafDirection(angle()); }
 
   // h(s) and dh/ds of the measurement model above, for any state.
@@ -136,17 +162,28 @@ class DoorEkf {
   std::size_t skippedNonFinite() const { return skipped_non_finite_; }
 
  private:
-  Eigen::Vector2d leafDirection(double theta) const;
+  Eigen::Vector2d leafDirection(double theta) const;  // u(theta + sigma psi)
+  Eigen::Vector2d leafDirectionAt(double phi) const;  // u(phi)
+  Eigen::Vector2d tangentAt(double phi) const;        // t(phi)
+  double sigma() const { return prior_.hinge_side; }
+  // State and covariance of the prior with opening direction n, angle and rate.
+  void initialize(const Eigen::Vector2d& n, double angle, double rate);
+  void directionFromMotion(const Eigen::Vector2d& z);
+  static constexpr int kMotionWindow = 50;  // measurements averaged at each end of the chord
 
   Prior prior_;
   Settings settings_;
   Eigen::Vector2d n_, u0_;
-  State initial_state_;
-  Covariance initial_covariance_;
   State state_;
   Covariance covariance_;
   Eigen::Vector2d last_innovation_ = Eigen::Vector2d::Zero();
   std::size_t skipped_non_finite_ = 0;
+  double yaw_offset_ = 0.0;
+  Eigen::Vector2d grasp_prior_ = Eigen::Vector2d::Zero();
+  std::array<Eigen::Vector2d, kMotionWindow> window_{};
+  Eigen::Vector2d start_sum_ = Eigen::Vector2d::Zero(), window_sum_ = Eigen::Vector2d::Zero();
+  std::size_t motion_count_ = 0;
+  bool direction_found_ = true;
 };
 
 }  // namespace aimpc::tasks

@@ -29,6 +29,10 @@ struct DoorTaskSettings {
   double nominal_radius = 0.75;                           // the EKF's prior radius [m]
   int hinge_side = +1;                                    // +1 hinge left of the opening dir.
   Eigen::Vector2d opening_direction = Eigen::Vector2d::UnitX();  // world xy at theta = 0
+  // the EKF's yaw prior (DoorEkf::Prior): direction_from_motion [m] (0 = opening_direction is
+  // the door's normal), yaw_std [rad]
+  double direction_from_motion = 0.0;
+  double yaw_std = 1e-6;
   bool ball_arc = true;
   // [s], >= 0: every tick the profile re-plans from its reference pulled toward the EKF's angle
   // and rate with this time constant (ProfileReplanner::stepToward); 0 = from the previous
