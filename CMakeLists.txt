@@ -52,16 +52,13 @@ set(AIMPC_MODELS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/models)
 set(AIMPC_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
 
 # The build tree gets the install's data layout: build/share/aimpc/{models,config} link to the
-# source folders, build/share/aimpc/scripts/plot_paper.py to the script (copies where symbolic
+# source folders, build/share/aimpc/scripts/*.py to the plot scripts (copies where symbolic
 # links fail), so that build/bin/aimpc and the tests find them as an installed binary does.
 set(AIMPC_BUILD_DATADIR ${CMAKE_BINARY_DIR}/${AIMPC_INSTALL_DATADIR})
 file(MAKE_DIRECTORY ${AIMPC_BUILD_DATADIR}/scripts)
-foreach(link models config scripts/plot_paper.py)
-  if(link STREQUAL "scripts/plot_paper.py")
-    set(target ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_paper.py)
-  else()
-    set(target ${CMAKE_CURRENT_SOURCE_DIR}/${link})
-  endif()
+set(AIMPC_PLOT_SCRIPTS scripts/plot_paper.py scripts/plot_ablation.py)
+foreach(link models config ${AIMPC_PLOT_SCRIPTS})
+  set(target ${CMAKE_CURRENT_SOURCE_DIR}/${link})
   if(IS_SYMLINK ${AIMPC_BUILD_DATADIR}/${link} OR NOT EXISTS ${AIMPC_BUILD_DATADIR}/${link})
     file(CREATE_LINK ${target} ${AIMPC_BUILD_DATADIR}/${link} SYMBOLIC COPY_ON_ERROR)
   endif()
@@ -123,7 +120,7 @@ install(TARGETS ${_aimpc_targets} aimpc_all EXPORT aimpcTargets
 install(TARGETS aimpc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${AIMPC_INSTALL_DATADIR}/models)
 install(DIRECTORY config/ DESTINATION ${AIMPC_INSTALL_DATADIR}/config)
-install(PROGRAMS scripts/plot_paper.py DESTINATION ${AIMPC_INSTALL_DATADIR}/scripts)
+install(PROGRAMS ${AIMPC_PLOT_SCRIPTS} DESTINATION ${AIMPC_INSTALL_DATADIR}/scripts)
 
 install(EXPORT aimpcTargets NAMESPACE aimpc:: DESTINATION ${AIMPC_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/aimpcConfig.cmake.in

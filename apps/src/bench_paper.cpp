@@ -1,12 +1,13 @@
 #include "bench_paper.h"
 
 #include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,15 +16,22 @@
 
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
+#include "paper_targets.h"
 #include "run_command.h"
+
+extern char** environ;
 
 namespace aimpc::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
 
 struct Job {
   RunCommandOptions command;
+  std::string variant;  // "ours", "paper_like" or "ablation"
+  double weight = 0.0;  // ablation: the EE position weight [1/m^2]
+  std::string guide;    // ablation: "on", "off" or "n/a" (the lift has none)
   sim::RunOptions run;
   std::string effective;
   sim::RunSummary summary;
@@ -31,11 +39,6 @@ struct Job {
   std::string error;
   double wall = 0.0;  // [s]
 };
-
-std::string key(const std::string& scenario, const std::string& controller,
-                const std::string& profile) {
-  return scenario + "_" + controller + "_" + profile;
-}
 
 std::string upper(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
@@ -60,113 +63,95 @@ std::string failure(const Job& j) {
   return j.summary.succeeded() ? "" : "FAULT";
 }
 
-// The runs of one scenario, controller and profile: one per seed.
-using Cell = std::vector<const Job*>;
-using Metric = double (*)(const sim::RunSummary&);
-
-double median(const Cell& c, Metric m) {
-  std::vector<double> v;
-  for (const Job* j : c)
-    v.push_back(m(j->summary));
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
-// The worst over seeds: the largest m, or the smallest when `smallest`.
-double worst(const Cell& c, Metric m, bool smallest = false) {
-  double w = smallest ? INFINITY : -INFINITY;
-  for (const Job* j : c)
-    w = smallest ? std::min(w, m(j->summary)) : std::max(w, m(j->summary));
-  return w;
-}
-bool allSucceeded(const Cell& c) {
-  return std::all_of(c.begin(), c.end(), [](const Job* j) { return j->code == 0; });
-}
-std::string failures(const Cell& c) {
-  std::string f;
-  int n = 0;
-  for (const Job* j : c)
-    if (const std::string x = failure(*j); !x.empty()) {
-      f = x;
-      ++n;
-    }
-  if (n == 0) return "";
-  return c.size() == 1 ? " " + f : fmt::format(" {} ({} of {})", f, n, c.size());
+bool isDoor(const Job& j) {
+  return j.run.scenario.task == sim::TaskType::kDoor;
 }
 
-double doorRmseEst(const sim::RunSummary& s) { return s.door_rmse_estimated_deg; }
-double doorRmseTrue(const sim::RunSummary& s) { return s.door_rmse_true_deg; }
-double doorFinalEst(const sim::RunSummary& s) { return s.door_final_error_estimated_deg; }
-double doorFinalTrue(const sim::RunSummary& s) { return s.door_final_error_true_deg; }
-double doorMaxAngle(const sim::RunSummary& s) { return s.door_max_angle_deg; }
-double liftRmse(const sim::RunSummary& s) { return s.lift_rmse; }
-double liftFinalAbs(const sim::RunSummary& s) { return std::abs(s.lift_final_error); }
-double liftFinal(const sim::RunSummary& s) { return s.lift_final_error; }
-
-// "RMSE / final" as medians over the seeds, and the worst RMSE when there are several.
-std::string cellText(const Cell* c, Metric rmse, Metric final_error, double scale,
-                     const char* format) {
-  if (!c) return "-";
-  std::string t = fmt::format(fmt::runtime(format), scale * median(*c, rmse),
-                              scale * median(*c, final_error));
-  if (c->size() > 1) t += fmt::format(" (worst {:.2f})", scale * worst(*c, rmse));
-  return t + failures(*c);
-}
-std::string doorCell(const Cell* c, bool vs_true) {
-  return vs_true ? cellText(c, doorRmseTrue, doorFinalTrue, 1.0, "{:.2f} / {:.2f}")
-                 : cellText(c, doorRmseEst, doorFinalEst, 1.0, "{:.2f} / {:.2f}");
-}
-std::string liftCell(const Cell* c) {
-  return cellText(c, liftRmse, liftFinal, 1e3, "{:.1f} / {:.1f}");
+RunMetrics metrics(const Job& j) {
+  RunMetrics m;
+  m.succeeded = j.code == 0;
+  m.failure = failure(j);
+  m.door_rmse_deg = j.summary.door_rmse_estimated_deg;
+  m.door_final_deg = j.summary.door_final_error_estimated_deg;
+  m.door_max_angle_deg = j.summary.door_max_angle_deg;
+  m.lift_rmse_m = j.summary.lift_rmse;
+  m.lift_final_m = j.summary.lift_final_error;
+  return m;
 }
 
-struct Target {
-  std::string name;
-  bool pass;
-  std::string detail;
-};
+// The scenario's task section ("door", "lift", ...), where its position weight lives.
+std::string taskSection(const std::string& scenario) {
+  return config::loadYamlFile(config::scenarioPath(scenario)).root().string("task");
+}
 
-}  // namespace
+Job job(const std::string& variant, const std::string& scenario, const std::string& controller,
+        const std::string& profile, unsigned seed, const fs::path& folder) {
+  Job j;
+  j.variant = variant;
+  j.command.scenario = scenario;
+  j.command.profile = profile;
+  j.command.controller = controller;
+  j.command.seed = seed;
+  j.command.out = folder.string();
+  return j;
+}
 
-int benchPaper(const BenchPaperOptions& o) {
+std::string weightText(double w) {
+  return fmt::format("1e{}", std::lround(std::log10(w)));
+}
+
+std::vector<Job> makeJobs(const BenchPaperOptions& o) {
   std::vector<Job> jobs;
-  if (o.seeds < 1) {
-    fmt::print(stderr, "aimpc bench paper: --seeds must be >= 1, got {}\n", o.seeds);
-    return 2;
-  }
-  for (const std::string& profile : o.profiles)
-    for (const std::string& scenario : o.scenarios)
-      for (const std::string& controller : o.controllers)
-        // `sim` has no noise: every seed gives the same run, so it runs once
-        for (int i = 0; i < (profile == "sim" ? 1 : o.seeds); ++i) {
-          Job j;
-          j.command.scenario = scenario;
-          j.command.profile = profile;
-          j.command.controller = controller;
-          j.command.seed = o.seed + static_cast<unsigned>(i);
-          // the first seed's run keeps the plain name (the figures read it)
-          const std::string name = key(scenario, controller, profile) +
-                                   (i == 0 ? "" : fmt::format("_seed{}", j.command.seed));
-          j.command.out = (std::filesystem::path(o.out) / name).string();
-          jobs.push_back(std::move(j));
-        }
-  try {  // every input checked before the first run
-    for (Job& j : jobs)
-      prepareRun(j.command, j.run, j.effective);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "aimpc bench paper: {}\n", e.what());
-    return 2;
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec) {
-    fmt::print(stderr, "aimpc bench paper: cannot create '{}': {}\n", o.out, ec.message());
-    return 2;
-  }
+  std::vector<std::string> variants{"ours"};
+  if (o.paper_like) variants.push_back("paper_like");
+  for (const std::string& v : variants)
+    for (const std::string& p : o.profiles)
+      for (const std::string& s : o.scenarios)
+        for (const std::string& c : o.controllers)
+          // `sim` has no noise: every seed gives the same run, so it runs once
+          for (int i = 0; i < (p == "sim" ? 1 : o.seeds); ++i) {
+            const unsigned seed = o.seed + static_cast<unsigned>(i);
+            // the first seed's run keeps the plain name (the figures read it)
+            const std::string name =
+                s + "_" + c + "_" + p + (i == 0 ? "" : fmt::format("_seed{}", seed));
+            const fs::path dir = v == "ours" ? fs::path(o.out) : fs::path(o.out) / "paperlike";
+            Job j = job(v, s, c, p, seed, dir / name);
+            if (v == "paper_like")
+              j.command.sets.push_back(
+                  fmt::format("{}.position_weight={}", taskSection(s), o.paper_like_weight));
+            jobs.push_back(std::move(j));
+          }
+  if (!o.ablation) return jobs;
+  for (const std::string& p : o.profiles)
+    for (const std::string& s : o.scenarios) {
+      const std::string section = taskSection(s);
+      const std::vector<std::string> guides = section == "door"
+                                                  ? std::vector<std::string>{"on", "off"}
+                                                  : std::vector<std::string>{"n/a"};
+      for (const char* c : {"none", "pd", "miac", "mrac"})
+        for (const double w : o.ablation_weights)
+          for (const std::string& g : guides) {
+            const std::string name = fmt::format("{}_{}_{}_w{}{}", s, c, p, weightText(w),
+                                                 g == "n/a" ? "" : "_guide" + g);
+            Job j = job("ablation", s, c, p, o.seed, fs::path(o.out) / "ablation" / name);
+            j.weight = w;
+            j.guide = g;
+            j.command.sets.push_back(fmt::format("{}.position_weight={}", section, w));
+            if (g == "off")
+              for (const char* k : {"guide_mass", "guide_stiffness", "guide_damping"})
+                j.command.sets.push_back(fmt::format("interaction.{}=0", k));
+            jobs.push_back(std::move(j));
+          }
+    }
+  return jobs;
+}
+
+void runAll(std::vector<Job>& jobs, int requested, const fs::path& base) {
   const int workers = std::max(
-      1, std::min<int>(o.jobs > 0 ? o.jobs : static_cast<int>(std::thread::hardware_concurrency()),
-                       static_cast<int>(jobs.size())));
-  fmt::print("aimpc bench paper: {} runs, {} at a time, into {}\n", jobs.size(), workers, o.out);
+      1, std::min<int>(
+             requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency()),
+             static_cast<int>(jobs.size())));
+  fmt::print("aimpc bench paper: {} runs, {} at a time\n", jobs.size(), workers);
   std::fflush(stdout);
   std::atomic<size_t> next{0};
   std::mutex print;
@@ -183,16 +168,13 @@ int benchPaper(const BenchPaperOptions& o) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
       const double left = elapsed / done * (jobs.size() - done);
       const sim::RunSummary& s = j.summary;
-      std::string metric;
-      if (j.run.scenario.task == sim::TaskType::kDoor)
-        metric = fmt::format("door RMSE {:.2f} deg, final {:.2f} deg", s.door_rmse_estimated_deg,
-                             s.door_final_error_estimated_deg);
-      else
-        metric = fmt::format("height RMSE {:.1f} mm, final {:.1f} mm", 1e3 * s.lift_rmse,
-                             1e3 * s.lift_final_error);
-      fmt::print("[{:2}/{}] {} {} {} seed {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done,
-                 jobs.size(), j.command.scenario, j.command.controller, j.command.profile,
-                 j.command.seed,
+      const std::string metric =
+          isDoor(j) ? fmt::format("door RMSE {:.2f} deg, final {:.2f} deg",
+                                  s.door_rmse_estimated_deg, s.door_final_error_estimated_deg)
+                    : fmt::format("height RMSE {:.1f} mm, final {:.1f} mm", 1e3 * s.lift_rmse,
+                                  1e3 * s.lift_final_error);
+      fmt::print("[{:3}/{}] {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done, jobs.size(),
+                 fs::relative(j.command.out, base).string(),
                  j.code == 0 ? "success" : (j.code == 2 ? "ERROR" : "FAILED"), metric, j.wall, left,
                  j.code == 2 ? " - " + j.error : (s.fault.empty() ? "" : " - " + s.fault));
       std::fflush(stdout);
@@ -203,161 +185,263 @@ int benchPaper(const BenchPaperOptions& o) {
     pool.emplace_back(work);
   for (std::thread& t : pool)
     t.join();
+}
 
-  std::map<std::string, Cell> by;
-  for (const Job& j : jobs)
-    by[key(j.command.scenario, j.command.controller, j.command.profile)].push_back(&j);
-  const auto find = [&](const std::string& s, const std::string& c,
-                        const std::string& p) -> const Cell* {
-    const auto it = by.find(key(s, c, p));
-    return it == by.end() ? nullptr : &it->second;
-  };
+// ---- tables ----
 
-  // Table in the form of the paper's Table I, one block per profile.
-  std::string table =
-      "# aimpc bench paper\n\nDoor-angle error [deg] as RMSE / final error (target minus angle "
-      "at the end), desired vs EKF-estimated angle (as the paper's Table I) and desired vs true "
-      "angle; the paper's hardware numbers beside. Lift: grasp-point height error [mm], RMSE / "
-      "final. FELL, FRAME (door-frame contact) and FAULT mark a failed run. With several seeds "
-      "a cell gives the medians over the seeds and the worst RMSE; `sim` has no noise and runs "
-      "once. The targets are judged on the worst seed.\n";
+using Cell = std::vector<const Job*>;
+using Metric = double (*)(const sim::RunSummary&);
+
+double median(const Cell& c, Metric m) {
+  std::vector<double> v;
+  for (const Job* j : c)
+    v.push_back(m(j->summary));
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+double worst(const Cell& c, Metric m) {
+  double w = -INFINITY;
+  for (const Job* j : c)
+    w = std::max(w, m(j->summary));
+  return w;
+}
+std::string failures(const Cell& c) {
+  std::string f;
+  int n = 0;
+  for (const Job* j : c)
+    if (const std::string x = failure(*j); !x.empty()) {
+      f = x;
+      ++n;
+    }
+  if (n == 0) return "";
+  return c.size() == 1 ? " " + f : fmt::format(" {} ({} of {})", f, n, c.size());
+}
+
+double doorRmseEst(const sim::RunSummary& s) {
+  return s.door_rmse_estimated_deg;
+}
+double doorRmseTrue(const sim::RunSummary& s) {
+  return s.door_rmse_true_deg;
+}
+double doorFinalEst(const sim::RunSummary& s) {
+  return s.door_final_error_estimated_deg;
+}
+double doorFinalTrue(const sim::RunSummary& s) {
+  return s.door_final_error_true_deg;
+}
+double liftRmse(const sim::RunSummary& s) {
+  return s.lift_rmse;
+}
+double liftFinal(const sim::RunSummary& s) {
+  return s.lift_final_error;
+}
+
+// "RMSE / final" as medians over the seeds, and the worst RMSE when there are several.
+std::string cellText(const Cell* c, Metric rmse, Metric final_error, double scale,
+                     const char* format) {
+  if (!c) return "-";
+  std::string t =
+      fmt::format(fmt::runtime(format), scale * median(*c, rmse), scale * median(*c, final_error));
+  if (c->size() > 1) t += fmt::format(" (worst {:.2f})", scale * worst(*c, rmse));
+  return t + failures(*c);
+}
+
+struct Index {
+  std::map<std::string, Cell> cells;
+  const Cell* operator()(const std::string& v, const std::string& s, const std::string& c,
+                         const std::string& p) const {
+    const auto it = cells.find(cellKey(v, s, c, p));
+    return it == cells.end() ? nullptr : &it->second;
+  }
+};
+
+std::string resultsTable(const Index& find, const BenchPaperOptions& o, const std::string& v) {
+  std::string t;
   for (const std::string& p : o.profiles) {
-    table += fmt::format(
-        "\n## Profile `{}`\n\n| controller | light door (est.) | light door (true) | heavy door "
+    t += fmt::format(
+        "\n### Profile `{}`\n\n| controller | light door (est.) | light door (true) | heavy door "
         "(est.) | heavy door (true) | paper hw light | paper hw heavy | lift height [mm] |\n"
         "|---|---|---|---|---|---|---|---|\n",
         p);
     for (const std::string& c : o.controllers) {
       const auto paper = paperTable().find(c);
-      const std::string pl =
-          paper == paperTable().end()
-              ? "-"
-              : fmt::format("{:.1f} / {:.2f}", paper->second.light_rmse, paper->second.light_final);
-      const std::string ph =
-          paper == paperTable().end()
-              ? "-"
-              : fmt::format("{:.1f} / {:.2f}", paper->second.heavy_rmse, paper->second.heavy_final);
-      table += fmt::format(
+      const bool known = paper != paperTable().end();
+      const Cell *light = find(v, "door_light", c, p), *heavy = find(v, "door_heavy", c, p);
+      t += fmt::format(
           "| {} | {} | {} | {} | {} | {} | {} | {} |\n", upper(c),
-          doorCell(find("door_light", c, p), false), doorCell(find("door_light", c, p), true),
-          doorCell(find("door_heavy", c, p), false), doorCell(find("door_heavy", c, p), true), pl,
-          ph, liftCell(find("lift", c, p)));
+          cellText(light, doorRmseEst, doorFinalEst, 1.0, "{:.2f} / {:.2f}"),
+          cellText(light, doorRmseTrue, doorFinalTrue, 1.0, "{:.2f} / {:.2f}"),
+          cellText(heavy, doorRmseEst, doorFinalEst, 1.0, "{:.2f} / {:.2f}"),
+          cellText(heavy, doorRmseTrue, doorFinalTrue, 1.0, "{:.2f} / {:.2f}"),
+          known
+              ? fmt::format("{:.1f} / {:.2f}", paper->second.light_rmse, paper->second.light_final)
+              : "-",
+          known
+              ? fmt::format("{:.1f} / {:.2f}", paper->second.heavy_rmse, paper->second.heavy_final)
+              : "-",
+          cellText(find(v, "lift", c, p), liftRmse, liftFinal, 1e3, "{:.1f} / {:.1f}"));
     }
   }
+  return t;
+}
 
-  // The targets.
-  std::vector<Target> targets;
-  {
-    bool all = true;
-    std::string bad;
-    for (const Job& j : jobs)
-      if (j.code != 0) {
-        all = false;
-        bad += (bad.empty() ? "" : ", ") +
-               key(j.command.scenario, j.command.controller, j.command.profile) + " " + failure(j);
-      }
-    targets.push_back({"no run falls or touches the frame", all, all ? "all succeeded" : bad});
+// One row per ablation run: RMSE / final of its task, or the failure with its time.
+std::string ablationTable(const std::vector<Job>& jobs) {
+  std::string t =
+      "\n## Ablation\n\nOne seed per cell. Door: RMSE / final error [deg], desired vs estimated "
+      "angle; lift: grasp-point height RMSE / final error [mm]. A failed run shows its fault.\n\n"
+      "| scenario | profile | guide | controller | EE weight 1e3 | 1e4 | 1e5 |\n"
+      "|---|---|---|---|---|---|---|\n";
+  std::map<std::string, std::map<double, const Job*>> rows;
+  std::vector<std::string> order;
+  for (const Job& j : jobs) {
+    if (j.variant != "ablation") continue;
+    const std::string row = fmt::format("| {} | {} | {} | {} |", j.command.scenario,
+                                        j.command.profile, j.guide, j.command.controller);
+    if (!rows.count(row)) order.push_back(row);
+    rows[row][j.weight] = &j;
   }
-  // Judged on the worst seed: the PD baseline's best run against each adaptive controller's
-  // worst, the largest door angle PD reached, the hardware's worst RMSE against sim.
-  for (const std::string& p : o.profiles) {
-    for (const char* door : {"door_light", "door_heavy"}) {
-      const Cell *pd = find(door, "pd", p), *mi = find(door, "miac", p), *mr = find(door, "mrac", p);
-      if (!pd || !mi || !mr) continue;
-      const double rp = worst(*pd, doorRmseEst, true);
-      const double bad = std::max(worst(*mi, doorRmseEst), worst(*mr, doorRmseEst));
-      targets.push_back({fmt::format("{} {}: PD RMSE >= 2x MIAC's and MRAC's", door, p),
-                         rp >= 2.0 * bad,
-                         fmt::format("PD best {:.2f}, adaptive worst {:.2f}", rp, bad)});
-      const double limit = std::string(door) == "door_light" ? 2.6 : 4.9;
-      targets.push_back(
-          {fmt::format("{} {}: MIAC and MRAC RMSE below the paper's {:.1f} deg", door, p, limit),
-           bad < limit && allSucceeded(*mi) && allSucceeded(*mr),
-           fmt::format("worst {:.2f} deg", bad)});
+  for (const std::string& row : order) {
+    t += row;
+    for (const auto& [w, j] : rows[row]) {
+      const sim::RunSummary& s = j->summary;
+      if (j->code != 0)
+        t += fmt::format(" {} |", j->code == 2 ? "ERROR" : s.fault.substr(0, 40));
+      else if (isDoor(*j))
+        t += fmt::format(" {:.2f} / {:.2f} |", s.door_rmse_estimated_deg,
+                         s.door_final_error_estimated_deg);
+      else
+        t += fmt::format(" {:.1f} / {:.1f} |", 1e3 * s.lift_rmse, 1e3 * s.lift_final_error);
     }
-    if (const Cell* pd = find("door_heavy", "pd", p)) {
-      const double largest = worst(*pd, doorMaxAngle);
-      targets.push_back({fmt::format("door_heavy {}: PD does not reach 70 deg", p),
-                         largest < 70.0, fmt::format("largest angle {:.2f} deg", largest)});
-    }
-    const Cell *lpd = find("lift", "pd", p), *lmr = find("lift", "mrac", p);
-    if (lpd && lmr) {
-      const double pd_final = worst(*lpd, liftFinalAbs, true), mr_final = worst(*lmr, liftFinalAbs);
-      targets.push_back({fmt::format("lift {}: PD final height error >= 3x MRAC's", p),
-                         pd_final >= 3.0 * mr_final,
-                         fmt::format("PD smallest {:.1f} mm, MRAC largest {:.1f} mm",
-                                     1e3 * pd_final, 1e3 * mr_final)});
-    }
+    t += "\n";
   }
-  for (const std::string& s : o.scenarios) {
-    const Cell *sim = find(s, "mrac", "sim"), *hw = find(s, "mrac", "hardware");
-    if (!sim || !hw || sim->empty()) continue;
-    const bool door = sim->front()->run.scenario.task == sim::TaskType::kDoor;
-    const Metric m = door ? doorRmseEst : liftRmse;
-    const double a = median(*sim, m), b = worst(*hw, m);
-    targets.push_back({fmt::format("{}: MRAC hardware RMSE within 1.5x of sim", s),
-                       allSucceeded(*hw) && b <= 1.5 * a,
-                       fmt::format("sim {:.4g}, hardware worst {:.4g} (median {:.4g})", a, b,
-                                   median(*hw, m))});
+  return t;
+}
+
+std::string runJson(const Job& j) {
+  const sim::RunSummary& s = j.summary;
+  return fmt::format(
+      "{{\"variant\": \"{}\", \"scenario\": \"{}\", \"controller\": \"{}\", \"profile\": \"{}\", "
+      "\"seed\": {}, \"position_weight\": {}, \"guide\": \"{}\", \"folder\": \"{}\", "
+      "\"exit_code\": {}, \"failure\": \"{}\", \"max_tilt_deg\": {:.3f}, "
+      "\"door_rmse_estimated_deg\": {:.4f}, \"door_rmse_true_deg\": {:.4f}, "
+      "\"door_final_error_estimated_deg\": {:.4f}, \"door_final_error_true_deg\": {:.4f}, "
+      "\"door_max_angle_deg\": {:.3f}, \"lift_rmse_m\": {:.5f}, \"lift_final_error_m\": {:.5f}, "
+      "\"grasp_force_mean_n\": {:.3f}, \"mpc_p50_ms\": {:.4f}, \"mpc_p99_ms\": {:.4f}, "
+      "\"mpc_max_ms\": {:.4f}, \"mpc_updates\": {}, \"mpc_overruns\": {}, \"wall_s\": {:.2f}}}",
+      j.variant, j.command.scenario, j.command.controller, j.command.profile, j.command.seed,
+      j.variant == "ablation" ? j.weight : j.run.scenario.ee_position_weight,
+      j.variant == "ablation" ? j.guide : "on", fs::path(j.command.out).filename().string(), j.code,
+      failure(j), s.max_tilt_deg, s.door_rmse_estimated_deg, s.door_rmse_true_deg,
+      s.door_final_error_estimated_deg, s.door_final_error_true_deg, s.door_max_angle_deg,
+      s.lift_rmse, s.lift_final_error, s.grasp_force_mean, s.solve_ms_p50, s.solve_ms_p99,
+      s.solve_ms_max, s.mpc_updates, s.overruns, j.wall);
+}
+
+// scripts/NAME.py DIR through Debian's python3 (python3-matplotlib), without a shell.
+void plot(const std::string& name, const std::string& dir) {
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string script = config::scriptsDirectory() + "/" + name + ".py";
+  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
+                          const_cast<char*>(dir.c_str()), nullptr};
+  pid_t pid;
+  int status = -1;
+  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
+      waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    fmt::print(stderr,
+               "aimpc bench paper: the figures of {} were not made ({} {} failed); the tables "
+               "and runs are written\n",
+               dir, python, script);
+}
+
+}  // namespace
+
+int benchPaper(const BenchPaperOptions& o) {
+  if (o.seeds < 1) {
+    fmt::print(stderr, "aimpc bench paper: --seeds must be >= 1, got {}\n", o.seeds);
+    return 2;
   }
-  // The runs' own MPC update times (synchronous: wall time of each update inside the loop).
+  std::vector<Job> jobs;
+  try {  // every input checked before the first run
+    jobs = makeJobs(o);
+    for (Job& j : jobs)
+      prepareRun(j.command, j.run, j.effective);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "aimpc bench paper: {}\n", e.what());
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) {
+    fmt::print(stderr, "aimpc bench paper: cannot create '{}': {}\n", o.out, ec.message());
+    return 2;
+  }
+  fmt::print("aimpc bench paper: into {}\n", o.out);
+  runAll(jobs, o.jobs, o.out);
+
+  Index find;
+  Cells cells;
+  for (const Job& j : jobs) {
+    if (j.variant == "ablation") continue;
+    const std::string k =
+        cellKey(j.variant, j.command.scenario, j.command.controller, j.command.profile);
+    find.cells[k].push_back(&j);
+    cells[k].push_back(metrics(j));
+  }
+  const std::vector<Target> targets = paperTargets(cells, o.profiles, o.scenarios);
+
+  std::string table = fmt::format(
+      "# aimpc bench paper\n\nDoor-angle error [deg] as RMSE / final error (target minus angle "
+      "at the end), desired vs EKF-estimated angle (as the paper's Table I) and desired vs true "
+      "angle; the paper's hardware numbers beside. Lift: grasp-point height error [mm], RMSE / "
+      "final. FELL, FRAME (door-frame contact) and FAULT mark a failed run. With several seeds "
+      "a cell gives the medians over the seeds and the worst RMSE; `sim` has no noise and runs "
+      "once. The targets are judged on the worst seed.\n\n## Ours (the shipped scenarios)\n{}",
+      resultsTable(find, o, "ours"));
+  if (o.paper_like)
+    table += fmt::format(
+        "\n## Paper-like (end-effector position weight {:g} instead of the scenarios' 1e5)\n{}",
+        o.paper_like_weight, resultsTable(find, o, "paper_like"));
   table +=
       "\n## MPC update times\n\nPer run: wall time of the MPC updates [ms] and the updates "
       "slower than the MPC period (`overruns`), measured inside the runs.\n\n| run | updates | "
       "p50 | p99 | max | overruns |\n|---|---|---|---|---|---|\n";
   for (const Job& j : jobs)
-    table += fmt::format("| {} | {} | {:.2f} | {:.2f} | {:.2f} | {} |\n",
-                         std::filesystem::path(j.command.out).filename().string(),
-                         j.summary.mpc_updates, j.summary.solve_ms_p50, j.summary.solve_ms_p99,
-                         j.summary.solve_ms_max, j.summary.overruns);
+    if (j.variant != "ablation")
+      table += fmt::format("| {}{} | {} | {:.2f} | {:.2f} | {:.2f} | {} |\n",
+                           j.variant == "ours" ? "" : "paperlike/",
+                           fs::path(j.command.out).filename().string(), j.summary.mpc_updates,
+                           j.summary.solve_ms_p50, j.summary.solve_ms_p99, j.summary.solve_ms_max,
+                           j.summary.overruns);
   bool all_pass = true;
   table += "\n## Targets (judged on the worst seed)\n\n| target | met | detail |\n|---|---|---|\n";
   for (const Target& t : targets) {
     all_pass = all_pass && t.pass;
     table += fmt::format("| {} | {} | {} |\n", t.name, t.pass ? "yes" : "**no**", t.detail);
   }
-  std::ofstream(std::filesystem::path(o.out) / "table.md") << table;
+  if (o.ablation) table += ablationTable(jobs);
+  std::ofstream(fs::path(o.out) / "table.md") << table;
 
-  std::string json = "{\n  \"runs\": [\n";
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    const Job& j = jobs[i];
-    const sim::RunSummary& s = j.summary;
-    json += fmt::format(
-        "    {{\"scenario\": \"{}\", \"controller\": \"{}\", \"profile\": \"{}\", \"seed\": {}, "
-        "\"exit_code\": "
-        "{}, \"fault\": \"{}\", \"max_tilt_deg\": {:.3f}, \"door_rmse_estimated_deg\": {:.4f}, "
-        "\"door_rmse_true_deg\": {:.4f}, \"door_final_error_estimated_deg\": {:.4f}, "
-        "\"door_final_error_true_deg\": {:.4f}, \"door_max_angle_deg\": {:.3f}, "
-        "\"lift_rmse_m\": {:.5f}, \"lift_final_error_m\": {:.5f}, \"grasp_force_mean_n\": {:.3f}, "
-        "\"mpc_p50_ms\": {:.4f}, \"mpc_p99_ms\": {:.4f}, \"mpc_max_ms\": {:.4f}, "
-        "\"mpc_updates\": {}, \"mpc_overruns\": {}, \"wall_s\": {:.2f}}}{}\n",
-        j.command.scenario, j.command.controller, j.command.profile, j.command.seed, j.code,
-        j.code == 2 ? j.error : s.fault, s.max_tilt_deg, s.door_rmse_estimated_deg,
-        s.door_rmse_true_deg, s.door_final_error_estimated_deg, s.door_final_error_true_deg,
-        s.door_max_angle_deg, s.lift_rmse, s.lift_final_error, s.grasp_force_mean, s.solve_ms_p50,
-        s.solve_ms_p99, s.solve_ms_max, s.mpc_updates, s.overruns, j.wall,
-        i + 1 < jobs.size() ? "," : "");
+  std::string json = "{\n  \"runs\": [\n", ablation = "[\n";
+  for (const Job& j : jobs) {
+    std::string& to = j.variant == "ablation" ? ablation : json;
+    to += (to.back() == '\n' ? "    " : ",\n    ") + runJson(j);
   }
-  json += "  ],\n  \"targets\": [\n";
+  json += "\n  ],\n  \"targets\": [\n";
   for (size_t i = 0; i < targets.size(); ++i)
     json += fmt::format("    {{\"target\": \"{}\", \"met\": {}, \"detail\": \"{}\"}}{}\n",
                         targets[i].name, targets[i].pass, targets[i].detail,
                         i + 1 < targets.size() ? "," : "");
   json += fmt::format("  ],\n  \"all_targets_met\": {}\n}}\n", all_pass);
-  std::ofstream(std::filesystem::path(o.out) / "summary.json") << json;
+  std::ofstream(fs::path(o.out) / "summary.json") << json;
+  if (o.ablation) std::ofstream(fs::path(o.out) / "ablation.json") << ablation << "\n]\n";
 
   fmt::print("\n{}", table);
   if (o.plots) {
-    const std::string script = config::scriptsDirectory() + "/plot_paper.py";
-    // Debian's interpreter (python3-matplotlib) before whatever python3 the PATH finds first
-    const char* python =
-        std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = fmt::format("{} '{}' '{}'", python, script, o.out);
-    if (std::system(cmd.c_str()) != 0)
-      fmt::print(stderr,
-                 "aimpc bench paper: the figures were not made ({} failed); the table and "
-                 "runs are written\n",
-                 cmd);
+    plot("plot_paper", o.out);
+    if (o.paper_like) plot("plot_paper", (fs::path(o.out) / "paperlike").string());
+    if (o.ablation) plot("plot_ablation", o.out);
   }
   return all_pass ? 0 : 1;
 }

@@ -3,12 +3,20 @@
 // the light door, the heavy door and the lift (config/scenarios/{door_light,door_heavy,lift}.yaml)
 // in the `sim` and `hardware` profiles (`hardware` with `seeds` noise seeds, `sim` once: it has
 // no noise), `jobs` runs at a time, one progress line per finished run with the time left.
+// Two variants: ours (the scenarios as shipped, end-effector position weight 1e5) and, unless
+// paper_like is false, the paper's baseline setting: the same runs with the end-effector
+// position weight paper_like_weight (1e3: the paper gives no Q_ee; at 1e5 the MPC's own
+// end-effector cost, not the interaction controller, does most of the tracking).
+// With `ablation`, also controller (none, PD, MIAC, MRAC) x weight (ablation_weights) x guide
+// (on, off; doors only) on every scenario and profile, one seed each.
 // Writes DIR/<scenario>_<controller>_<profile>[_seed<S>]/ (as `aimpc run`; the first seed's
-// folder has no suffix),
-// DIR/table.md (the paper's Table I form, medians and worst over seeds, with lift rows and the
-// paper's hardware numbers; the runs' MPC update times),
-// DIR/summary.json (every run's metrics and the targets, judged on the worst seed) and the
-// figures DIR/fig3..fig6*.png through scripts/plot_paper.py (python3-matplotlib).
+// folder has no suffix), DIR/paperlike/... the same, DIR/ablation/<...>_w<W>[_guide<on|off>]/,
+// DIR/table.md (the paper's Table I form per variant, medians and worst over seeds, with lift
+// rows and the paper's hardware numbers; the runs' MPC update times; the targets; the
+// ablation), DIR/summary.json (every run's metrics and the targets of paper_targets.h, judged on
+// the worst seed), DIR/ablation.json, and the figures DIR/fig3..fig6*.png,
+// DIR/paperlike/fig*.png (scripts/plot_paper.py) and DIR/fig_ablation.png
+// (scripts/plot_ablation.py), through python3-matplotlib, run without a shell.
 // Exit code: 0 every target met, 1 a run failed or a target was missed, 2 bad input.
 #pragma once
 
@@ -26,6 +34,10 @@ struct BenchPaperOptions {
   unsigned seed = 1;  // the first seed of the sensor noise
   int seeds = 5;      // hardware runs per cell: seeds seed .. seed + seeds - 1 (sim runs once)
   bool plots = true;
+  bool paper_like = true;
+  double paper_like_weight = 1e3;  // [1/m^2]
+  bool ablation = false;
+  std::vector<double> ablation_weights{1e3, 1e4, 1e5};  // [1/m^2]
 };
 
 int benchPaper(const BenchPaperOptions& options);

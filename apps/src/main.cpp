@@ -55,10 +55,15 @@ int main(int argc, char** argv) {
                           "scenarios (default door_light door_heavy lift)");
   bench_paper->add_option("--controllers", paper.controllers, "controllers (default pd miac mrac)");
   bench_paper->add_option("--seed", paper.seed, "first random seed of the sensor noise");
-  bench_paper->add_option("--seeds", paper.seeds,
-                          "noise seeds per hardware cell (default 5; sim runs once)")
+  bench_paper
+      ->add_option("--seeds", paper.seeds,
+                   "noise seeds per hardware cell (default 5; sim runs once)")
       ->check(CLI::Range(1, 100));
   bench_paper->add_flag("!--no-plots", paper.plots, "skip the figures");
+  bench_paper->add_flag("!--no-paper-like", paper.paper_like,
+                        "skip the paper-like variant (end-effector weight 1e3)");
+  bench_paper->add_flag("--ablation", paper.ablation,
+                        "also controller x end-effector weight x guide, one seed each");
 
   aimpc::apps::RunCommandOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run one closed-loop scenario in MuJoCo");
@@ -78,6 +83,9 @@ int main(int argc, char** argv) {
                       "robot description: NAME (models/robots/NAME.yaml) or FILE; default: the "
                       "scenario's robot");
   run_cmd->add_option("--out", run.out, "output folder")->required();
+  run_cmd->add_option("--set", run.sets,
+                      "scenario key over the file, KEY.PATH=VALUE (repeatable), e.g. "
+                      "door.position_weight=1e3");
 
   try {
     app.parse(argc, argv);

@@ -28,7 +28,7 @@ std::string indent(const std::string& yaml) {
 
 void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& effective) {
   const std::string scenario_file = config::scenarioPath(o.scenario);
-  const config::YamlDocument sdoc = config::loadYamlFile(scenario_file);
+  const config::YamlDocument sdoc = config::loadYamlFile(scenario_file, o.sets);
   run.scenario = config::readScenario(sdoc.root());
   const std::string robot = o.robot.empty() ? run.scenario.robot : o.robot;
   run.robot = config::loadRobotSpec(robot);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "aimpc/sim/episode.h"
 
@@ -20,6 +21,8 @@ struct RunCommandOptions {
   std::string robot;                // robot description NAME (models/robots/NAME.yaml) or FILE;
                                     // "" = the scenario's robot (default ballbot)
   std::string out;                  // output folder (created)
+  // scenario keys set over the file, "key.path=value" (config::loadYamlFile with assignments)
+  std::vector<std::string> sets;
 };
 
 int runCommand(const RunCommandOptions& options);

@@ -484,6 +484,51 @@ const ConfigWriter& YamlDocument::effective() const {
   return state_->effective;
 }
 
+namespace {
+
+void assign(YAML::Node root, const std::string& assignment, const std::string& file_name) {
+  const auto fail = [&](const std::string& what) {
+    throw ConfigError(file_name, 0, "--set", what);
+  };
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == assignment.size())
+    fail("expected key.path=value, got '" + assignment + "'");
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    fail("'" + assignment + "': invalid YAML value: " + e.msg);
+  }
+  YAML::Node node = root;
+  size_t start = 0;
+  for (;;) {
+    const size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (key.empty()) fail("expected key.path=value, got '" + assignment + "'");
+    if (dot == std::string::npos) {
+      node[key] = value;
+      return;
+    }
+    if (!node[key]) node[key] = YAML::Node(YAML::NodeType::Map);
+    YAML::Node next = node[key];
+    if (!next.IsMap()) fail("'" + path.substr(0, dot) + "' is not a map");
+    node.reset(next);
+    start = dot + 1;
+  }
+}
+
+}  // namespace
+
+YamlDocument loadYamlFile(const std::string& path, const std::vector<std::string>& assignments) {
+  const YamlDocument doc = loadYamlFile(path);
+  YAML::Node root = doc.state_->root;
+  for (const std::string& a : assignments)
+    assign(root, a, path);
+  validate(path, root, "", 0, 0);
+  return doc;
+}
+
 YamlDocument loadYamlString(const std::string& text, const std::string& file_name) {
   std::vector<YAML::Node> documents;
   try {

@@ -2,3 +2,4 @@ aimpc_add_test(apps_cli_test SOURCES cli_test.cpp LIBS)
 target_compile_definitions(apps_cli_test PRIVATE AIMPC_BINARY="$<TARGET_FILE:aimpc>"
                                                   AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
 add_dependencies(apps_cli_test aimpc)
+aimpc_add_test(apps_paper_targets_test SOURCES paper_targets_test.cpp LIBS aimpc_paper_targets)

@@ -183,6 +183,8 @@ class YamlDocument {
 
  private:
   friend YamlDocument loadYamlString(const std::string& text, const std::string& file_name);
+  friend YamlDocument loadYamlFile(const std::string& path,
+                                   const std::vector<std::string>& assignments);
   explicit YamlDocument(std::shared_ptr<detail::DocumentState> state);
   std::shared_ptr<detail::DocumentState> state_;
 };
@@ -192,6 +194,12 @@ class YamlDocument {
 YamlDocument loadYamlFile(const std::string& path);
 // As loadYamlFile, with `file_name` used in error messages.
 YamlDocument loadYamlString(const std::string& text, const std::string& file_name);
+// As loadYamlFile, then each assignment "key.path=value" (e.g. "door.position_weight=1e3",
+// "initial.elbow=0.5", "interaction.direction=[0, 1, 0]") sets that key, creating missing maps;
+// the value is parsed as YAML. The readers then check it as if it were in the file (an unknown
+// key is reported by finish()). Errors (ConfigError at the file, key path "--set"): "expected
+// key.path=value, got '...'", "'<path>' is not a map", an unparsable value.
+YamlDocument loadYamlFile(const std::string& path, const std::vector<std::string>& assignments);
 
 // The effective configuration as YAML text (doc.effective().toYaml()).
 std::string effectiveYaml(const YamlDocument& doc);
