@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "aimpc/sim/robot_model_builder.h"
 #include "aimpc/sim/statistics.h"
 #include "aimpc/solver/rk4.h"
+#include "run_command.h"
 
 namespace aimpc::apps {
 namespace {
@@ -115,9 +117,62 @@ std::string statsJson(const RunStats& s) {
       s.max_tilt_deg, s.max_tracking_error);
 }
 
+// The door task's own problem (`--problem door`): the light door with MIAC in the `sim` profile,
+// synchronous, as `aimpc run` builds it (environment model with the identified terms, the
+// end-effector cost, the guide); the update wall times from its timing rows.
+std::string doorStatsJson(const BenchMpcOptions& o, int threads, std::string& config_path,
+                          int& updates) {
+  RunCommandOptions command;
+  command.scenario = "door_light";
+  command.controller = "miac";
+  command.mpc_config = o.config;
+  sim::RunOptions run;
+  std::string effective;
+  prepareRun(command, run, effective);
+  run.mpc.slq.threads = threads;
+  if (o.updates > 0)  // stop after that many updates instead of at the end of the task
+    run.scenario.duration = o.updates * run.scenario.mpc_period - run.scenario.settle_time;
+  if (run.scenario.duration <= 0.0)
+    throw std::invalid_argument(fmt::format(
+        "bench mpc --problem door: --updates {} ends before the task starts (settle {} s)",
+        o.updates, run.scenario.settle_time));
+  config_path = o.config.empty() ? config::configDirectory() + "/mpc.yaml" : o.config;
+  std::ostringstream log, timing;
+  const sim::RunSummary r = sim::runEpisode(run, log, timing);
+  std::istringstream rows(timing.str());
+  std::string line;
+  std::getline(rows, line);  // header: time,solve_ms,...
+  std::vector<double> us;
+  while (std::getline(rows, line)) {
+    const size_t a = line.find(','), b = line.find(',', a + 1);
+    us.push_back(1e3 * std::stod(line.substr(a + 1, b - a - 1)));
+  }
+  if (us.empty()) throw std::runtime_error("bench mpc --problem door: no MPC update was timed");
+  const long over = std::count_if(us.begin(), us.end(),
+                                  [&](double u) { return u > 1e6 * run.scenario.mpc_period; });
+  updates = static_cast<int>(us.size());
+  return fmt::format(
+      "{{\"update_us\": {{\"p50\": {:.1f}, \"p99\": {:.1f}, \"max\": {:.1f}}}, "
+      "\"overruns\": {}, \"failures\": {}, \"task_succeeded\": {}, \"max_tilt_deg\": {:.3f}, "
+      "\"door_rmse_deg\": {:.4f}}}",
+      percentile(us, 0.5), percentile(us, 0.99), *std::max_element(us.begin(), us.end()), over,
+      r.mpc_failures, r.succeeded(), r.max_tilt_deg, r.door_rmse_estimated_deg);
+}
+
 }  // namespace
 
 std::string benchMpc(const BenchMpcOptions& o) {
+  if (o.problem == "door") {
+    std::string config_path;
+    int updates = 0;
+    const std::string one = doorStatsJson(o, 1, config_path, updates);
+    const std::string two = doorStatsJson(o, 2, config_path, updates);
+    return fmt::format(
+        "{{\"benchmark\": \"mpc\", \"problem\": \"door\", \"scenario\": \"door_light\", "
+        "\"controller\": \"miac\", \"mpc_period_s\": 0.005, \"updates\": {}, \"config\": "
+        "\"{}\", \"one_thread\": {}, \"two_threads\": {}}}",
+        updates, config_path, one, two);
+  }
   std::string file;
   if (o.problem == "ballbot-manipulator" || o.problem == "ballbot-environment")
     file = sim::planningModelPath();
@@ -137,8 +192,10 @@ std::string benchMpc(const BenchMpcOptions& o) {
   const mpc::MpcSettings settings =
       config::readMpcSettings(config::loadYamlFile(config_path).root());
   const solver::TimeGrid& grid = settings.grid;
-  const RunStats one = run(robot, o, settings, 1);
-  const RunStats two = run(robot, o, settings, 2);
+  BenchMpcOptions circle = o;
+  if (circle.updates <= 0) circle.updates = 600;
+  const RunStats one = run(robot, circle, settings, 1);
+  const RunStats two = run(robot, circle, settings, 2);
   return fmt::format(
       "{{\"benchmark\": \"mpc\", \"problem\": \"{}\", \"nx\": {}, \"nu\": {}, \"horizon_s\": "
       "{:.3f}, "
@@ -147,8 +204,8 @@ std::string benchMpc(const BenchMpcOptions& o) {
       "\"iterations_per_update\": {}, \"config\": \"{}\", \"one_thread\": {}, "
       "\"two_threads\": {}}}",
       o.problem, robot.nx(), robot.nu(), grid.horizon(), grid.intervals(), grid.steps.front(),
-      grid.steps.back(), o.updates, settings.iterations_per_update, config_path, statsJson(one),
-      statsJson(two));
+      grid.steps.back(), circle.updates, settings.iterations_per_update, config_path,
+      statsJson(one), statsJson(two));
 }
 
 }  // namespace aimpc::apps

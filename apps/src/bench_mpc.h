@@ -5,6 +5,11 @@
 // `--problem ballbot-environment` is the manipulator with the robot-environment model of eq. 8
 // (ocp/robot_environment_dynamics.h) in MPC and plant: a load of 2 kg, 13 N s/m and -2 N along
 // world x at the grasp point, as MIAC identifies the push's cart.
+// `--problem door` times the door task's actual problem: config/scenarios/door_light.yaml with
+// MIAC in the `sim` profile, run synchronously as `aimpc run` does (the state estimate, the
+// environment model, the end-effector cost and the guide); update_us from its timing rows, and
+// `overruns` the updates longer than the 5 ms period (no split); `updates` > 0 ends the run
+// after that many (settling included).
 // Per-update wall time p50/p99/max and the split (rollout, linearization, backward pass, line
 // search), with 1 and 2 threads, printed as one JSON object.
 #pragma once
@@ -14,8 +19,8 @@
 namespace aimpc::apps {
 
 struct BenchMpcOptions {
-  std::string problem = "ballbot-manipulator";  // or "ballbot-environment", "ballbot-base"
-  int updates = 600;
+  std::string problem = "ballbot-manipulator";  // or "ballbot-environment", "ballbot-base", "door"
+  int updates = 0;                              // 0 = 600 (door: the whole scenario, 2200 updates)
   std::string config;  // MPC settings YAML; empty = config/mpc.yaml (threads set to 1 and 2)
 };
 

@@ -36,9 +36,12 @@ int main(int argc, char** argv) {
       "mpc", "MPC update time on the ballbot in closed loop with its planning model");
   bench_mpc
       ->add_option("--problem", mpc.problem,
-                   "ballbot-manipulator | ballbot-environment | ballbot-base")
-      ->check(CLI::IsMember({"ballbot-manipulator", "ballbot-environment", "ballbot-base"}));
-  bench_mpc->add_option("--updates", mpc.updates, "MPC updates (5 ms apart)")
+                   "ballbot-manipulator | ballbot-environment | ballbot-base | door")
+      ->check(
+          CLI::IsMember({"ballbot-manipulator", "ballbot-environment", "ballbot-base", "door"}));
+  bench_mpc
+      ->add_option("--updates", mpc.updates,
+                   "MPC updates (5 ms apart; default 600, door: the whole task)")
       ->check(CLI::Range(10, 1000000));
   bench_mpc->add_option("--config", mpc.config, "MPC settings YAML (default config/mpc.yaml)")
       ->check(CLI::ExistingFile);

@@ -128,13 +128,19 @@ std::string cellKey(const std::string& variant, const std::string& scenario,
 std::vector<Target> paperTargets(const Cells& cells, const std::vector<std::string>& profiles,
                                  const std::vector<std::string>& scenarios) {
   std::vector<Target> out;
-  {
+  for (const char* variant : {"ours", "paper_like"}) {
     std::string bad;
-    for (const auto& [key, cell] : cells)
+    bool any = false;
+    for (const auto& [key, cell] : cells) {
+      if (key.rfind(std::string(variant) + "/", 0) != 0) continue;
+      any = true;
       for (const RunMetrics& r : cell)
         if (!r.succeeded) bad += (bad.empty() ? "" : ", ") + key + " " + r.failure;
-    out.push_back(
-        {"no run falls or touches the frame", bad.empty(), bad.empty() ? "all succeeded" : bad});
+    }
+    if (any)
+      out.push_back({fmt::format("{}: no run falls or touches the frame",
+                                 std::string(variant) == "ours" ? "ours" : "paper-like"),
+                     bad.empty(), bad.empty() ? "all succeeded" : bad});
   }
   const Lookup find{cells};
   for (const std::string& p : profiles) {

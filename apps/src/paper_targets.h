@@ -10,7 +10,7 @@
 //     door_heavy: PD's largest angle <= 67 deg (short of 70 by at least 3 deg);
 //     lift: PD's smallest |final| >= 1 cm and MIAC's and MRAC's largest < 1 cm (the paper's
 //     simulation: the baseline cannot track the unknown payload, the adaptive ones can);
-//   every run of both variants succeeds (no fall, no frame contact, no fault).
+//   every run of each variant succeeds (no fall, no frame contact, no fault), one target each.
 // A target whose cells are missing is not listed; no target is met by a ratio to a value at
 // its floor: ratios are paired with an absolute threshold.
 #pragma once

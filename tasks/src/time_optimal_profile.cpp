@@ -187,8 +187,13 @@ bool ProfileReplanner::stepToward(double dt, double p_meas, double v_meas, doubl
   double p, v, a;
   profile_->sample(dt, p, v, a);
   const double gain = std::min(1.0, dt / tau);
-  p += std::clamp(gain * (p_meas - p), -v_max_ * dt, v_max_ * dt);
-  v += std::clamp(gain * (v_meas - v), -a_max_ * dt, a_max_ * dt);
+  // back only, against the direction of the remaining motion (none at the target)
+  const double sigma = target_ > p ? 1.0 : (target_ < p ? -1.0 : 0.0);
+  const auto back = [&](double d, double bound) {
+    return sigma * std::clamp(sigma * d, -bound, 0.0);
+  };
+  p += back(gain * (p_meas - p), v_max_ * dt);
+  v += back(gain * (v_meas - v), a_max_ * dt);
   return replan(p, v, target_, v_max_, a_max_);
 }
 

@@ -277,8 +277,9 @@ TEST(Cli, BenchDynamicsPrintsItsJsonWithConsistentRatios) {
 
 namespace {
 
-// A one-run `bench paper` (the lift with MRAC in `sim`): its table, its summary with every run's
-// metrics and MPC update times, and the exit code of its targets.
+// A short `bench paper` (the lift with MRAC in `sim`, ours and paper-like): its table, its
+// summary with every run's metrics and MPC update times, the paper-like run's weight in its
+// effective configuration, and the exit code of its targets.
 TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
   const fs::path dir = uniqueDir("cli_bench_paper");
   const Result r = aimpc(
@@ -288,14 +289,54 @@ TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
   EXPECT_EQ(r.code, 0) << r.output;  // the one target that applies: no run fell
   const std::string table = readFile(dir / "out" / "table.md");
   EXPECT_NE(table.find("## MPC update times"), std::string::npos) << table;
+  EXPECT_NE(table.find("## Paper-like (end-effector position weight 1000"), std::string::npos)
+      << table;
   // (2 s settle + 8 s task) / 5 ms = 2000 updates
   EXPECT_NE(table.find("| lift_mrac_sim | 2000 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| paperlike/lift_mrac_sim | 2000 |"), std::string::npos) << table;
   const std::string summary = readFile(dir / "out" / "summary.json");
   for (const char* key : {"\"lift_rmse_m\"", "\"mpc_p99_ms\"", "\"mpc_max_ms\"",
-                          "\"mpc_updates\": 2000", "\"mpc_overruns\"", "\"all_targets_met\": true"})
+                          "\"mpc_updates\": 2000", "\"mpc_overruns\"", "\"all_targets_met\": true",
+                          "\"variant\": \"paper_like\"", "\"position_weight\": 1000"})
     EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
   EXPECT_TRUE(fs::exists(dir / "out" / "lift_mrac_sim" / "log.csv"));
+  const std::string effective =
+      readFile(dir / "out" / "paperlike" / "lift_mrac_sim" / "effective_config.yaml");
+  EXPECT_NE(effective.find("position_weight: 1000"), std::string::npos) << effective;
   fs::remove_all(dir);
+}
+
+// `--set` changes a scenario key over the file (recorded in the effective configuration); a
+// misspelled key or a malformed assignment is a clear error naming it, before any output.
+TEST(Cli, RunSetOverridesAScenarioKeyAndRejectsBadOnes) {
+  const fs::path dir = uniqueDir("cli_set");
+  Result r = aimpc("run --scenario balance --duration 0.2 --set loop.fall_tilt_deg=25 --out " +
+                   (dir / "ok").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(readFile(dir / "ok" / "effective_config.yaml").find("fall_tilt_deg: 25"),
+            std::string::npos);
+  r = aimpc("run --scenario balance --set loop.fall_tilt_degs=25 --out " + (dir / "bad").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("loop.fall_tilt_degs: unknown key"), std::string::npos) << r.output;
+  r = aimpc("run --scenario balance --set loop.fall_tilt_deg --out " + (dir / "bad").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--set: expected key.path=value, got 'loop.fall_tilt_deg'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  fs::remove_all(dir);
+}
+
+// `bench mpc --problem door` times the door task's own problem in closed loop: one JSON object
+// with both thread counts, every update timed, the task still standing.
+TEST(Cli, BenchMpcDoorTimesTheDoorTasksProblem) {
+  const Result r = aimpc("bench mpc --problem door --updates 700");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("\"problem\": \"door\""), std::string::npos) << r.output;
+  EXPECT_EQ(jsonNumber(r.output, "updates"), 700.0) << r.output;
+  EXPECT_GT(jsonNumber(r.output, "p50"), 0.0) << r.output;
+  EXPECT_NE(r.output.find("\"two_threads\": {\"update_us\""), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("\"task_succeeded\": false"), std::string::npos) << r.output;
 }
 
 }  // namespace

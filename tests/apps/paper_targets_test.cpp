@@ -104,9 +104,10 @@ TEST(PaperTargets, AFallFailsItsTargetsAndIsNamed) {
   fell.failure = "FELL";
   c[cellKey("ours", "door_heavy", "miac", "sim")] = {fell};
   const auto t = paperTargets(c, kProfiles, kScenarios);
-  const Target& all = named(t, "no run falls or touches the frame");
+  const Target& all = named(t, "ours: no run falls or touches the frame");
   EXPECT_FALSE(all.pass);
   EXPECT_EQ(all.detail, "ours/door_heavy_miac_sim FELL");
+  EXPECT_TRUE(named(t, "paper-like: no run falls or touches the frame").pass);
   EXPECT_FALSE(named(t, "door_heavy sim: MIAC and MRAC RMSE < 2.5 deg").pass);  // small, but fell
 }
 
@@ -114,7 +115,7 @@ TEST(PaperTargets, MissingCellsListNoTarget) {
   Cells c;
   c[cellKey("ours", "lift", "mrac", "sim")] = {lift(0.004, 0.001)};
   const auto t = paperTargets(c, {"sim"}, {"lift"});
-  ASSERT_EQ(t.size(), 1u);  // only "no run falls"
+  ASSERT_EQ(t.size(), 1u);  // only "ours: no run falls"
   EXPECT_TRUE(t[0].pass);
 }
 

@@ -13,7 +13,7 @@
 namespace aimpc::tasks {
 namespace {
 
-DoorTask started(double replan_time_constant = 0.5) {
+DoorTask started(double replan_time_constant = 1.0) {
   DoorTaskSettings s;
   s.target = 70.0 * M_PI / 180.0;
   s.replan_time_constant = replan_time_constant;

@@ -480,11 +480,21 @@ TEST(ProfileReplanner, StepTowardALaggingMeasurementIsBoundedAndWaitsForIt) {
   EXPECT_LT(r.position(), fixed.position() - 0.02);
   EXPECT_GT(r.position(), measured);
   EXPECT_GT(2.0 + r.remainingTime(), nominal + 0.1);
-  // a measurement 1 rad away moves the reference by no more than v_max dt beyond the plan
+  // a measurement 1 rad behind moves the reference back by no more than v_max dt
   ProfileReplanner far(v_max, a_max);
   ASSERT_TRUE(far.reset(0.0, 0.0, 1.2));
-  ASSERT_TRUE(far.stepToward(dt, 1.0, 0.0, dt));  // tau = dt: start from the measurement
-  EXPECT_NEAR(far.position(), v_max * dt + 0.5 * a_max * dt * dt, 1e-12);
+  ASSERT_TRUE(far.stepToward(dt, -1.0, 0.0, dt));  // tau = dt: start from the measurement
+  EXPECT_NEAR(far.position(), 0.5 * a_max * dt * dt - v_max * dt, 1e-12);
+  // one ahead changes nothing: the reference keeps its plan and stops at the target
+  ProfileReplanner ahead(v_max, a_max), plan(v_max, a_max);
+  ASSERT_TRUE(ahead.reset(0.0, 0.0, 1.2));
+  ASSERT_TRUE(plan.reset(0.0, 0.0, 1.2));
+  for (int k = 0; k < 8000; ++k) {
+    ASSERT_TRUE(ahead.stepToward(dt, ahead.position() + 0.1, ahead.velocity() + 0.1, tau));
+    ASSERT_TRUE(plan.step(dt));
+    ASSERT_EQ(ahead.position(), plan.position()) << k;
+  }
+  EXPECT_NEAR(ahead.position(), 1.2, 1e-9);
 }
 
 TEST(ProfileReplanner, StepTowardRejectsInvalidInput) {

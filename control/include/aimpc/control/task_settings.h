@@ -57,7 +57,7 @@ struct TaskSettings {
   double door_direction_from_motion = 0.04;
   double door_yaw_std = 0.05;
   // [s] pull of the re-planned profile toward the EKF's angle and rate (0 = one fixed plan)
-  double door_replan_time_constant = 0.5;
+  double door_replan_time_constant = 1.0;
   bool door_ball_arc = true;
   double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
   // lift (paper IV.C): the payload is grasped when the task starts; from lift_start on the

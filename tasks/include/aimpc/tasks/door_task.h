@@ -37,7 +37,7 @@ struct DoorTaskSettings {
   // [s], >= 0: every tick the profile re-plans from its reference pulled toward the EKF's angle
   // and rate with this time constant (ProfileReplanner::stepToward); 0 = from the previous
   // reference only, one fixed time plan.
-  double replan_time_constant = 0.5;
+  double replan_time_constant = 1.0;
   DoorEkf::Settings ekf;
 };
 

@@ -95,9 +95,9 @@ class TimeOptimalProfile {
 // every cycle as the EKF refines the target): every step() advances the reference along the
 // current plan and re-plans from that PREVIOUS REFERENCE state, so p and v are continuous across
 // re-plans and, for a fixed target, the re-planned reference is the single plan (Bellman);
-// stepToward() also pulls that state toward a measurement, within the limits. The target (and the
-// limits) can change at any time; the change re-plans from the current reference state: p and v
-// stay continuous, a may jump. No allocation.
+// stepToward() also pulls that state back toward a lagging measurement, within the limits. The
+// target (and the limits) can change at any time; the change re-plans from the current reference
+// state: p and v stay continuous, a may jump. No allocation.
 class ProfileReplanner {
  public:
   // Throws std::invalid_argument when v_max [unit/s] or a_max [unit/s^2] is not finite and > 0.
@@ -117,14 +117,16 @@ class ProfileReplanner {
   bool step(double dt);
   // Re-plan from a measurement (paper IV.B: the generator "determines the door angle references
   // and the remaining door-opening time" from "the current door measurements"): advances the
-  // reference by dt [s] as step() does, then pulls its state toward the measured (p_meas [unit],
-  // v_meas [unit/s]) with time constant tau [s] and re-plans from there:
-  //   p += clamp(dt / tau (p_meas - p), +-v_max dt),  v += clamp(dt / tau (v_meas - v), +-a_max
-  //   dt),
-  // so the reference stays continuous, moves toward the measurement no faster than v_max and
-  // changes its rate no faster than a_max (a rate beyond v_max then brakes, phase 0); tau <= dt
-  // starts from the measurement whenever the bounds allow. False (nothing changed) when an
-  // argument is not finite, dt < 0, tau <= 0, or before reset().
+  // reference by dt [s] as step() does, then pulls its state back toward a measurement that
+  // lags it, (p_meas [unit], v_meas [unit/s]), with time constant tau [s], and re-plans from
+  // there. With sigma = sign(target - p), the direction of the remaining motion:
+  //   p += sigma min(0, max(sigma dt / tau (p_meas - p), -v_max dt)),
+  //   v += sigma min(0, max(sigma dt / tau (v_meas - v), -a_max dt)),
+  // so the reference stays continuous, waits for a lagging measurement no faster than v_max and
+  // slows no faster than a_max; a measurement ahead of it changes nothing (pulling the reference
+  // forward past its own braking curve would overshoot the target and reverse). tau <= dt
+  // starts from a lagging measurement whenever the bounds allow. False (nothing changed) when
+  // an argument is not finite, dt < 0, tau <= 0, or before reset().
   bool stepToward(double dt, double p_meas, double v_meas, double tau);
 
   bool initialized() const { return profile_.has_value(); }
