@@ -8,8 +8,8 @@ guide, exit_code, failure and the metrics) and writes DIR/fig_ablation.png: one 
 scenario and guide setting (light door, heavy door: guide on and off; lift), RMSE against the
 MPC's end-effector position weight, one line per controller, solid for `sim` and dashed for
 `hardware`. Door: desired vs estimated angle [deg]; lift: grasp-point height [mm]. A run that
-failed (fell, touched the frame, faulted) is drawn as an x at the top of its panel, not
-dropped.
+failed (fell, touched the frame, faulted) is drawn above the curves, x for `sim` and + for
+`hardware`, one row per controller, not dropped.
 """
 import json
 import os
@@ -44,8 +44,8 @@ def main(out):
         mine = [r for r in runs if r["scenario"] == scenario and r["guide"] == guide]
         ok = [value(r) for r in mine if r["exit_code"] == 0]
         top = 1.15 * max(ok) if ok else 1.0
-        for c, label, color in CONTROLLERS:
-            for profile, style in [("sim", "-"), ("hardware", "--")]:
+        for k, (c, label, color) in enumerate(CONTROLLERS):
+            for m, (profile, style) in enumerate([("sim", "-"), ("hardware", "--")]):
                 cell = sorted((r for r in mine if r["controller"] == c and r["profile"] == profile),
                               key=lambda r: r["position_weight"])
                 if not cell:
@@ -56,8 +56,9 @@ def main(out):
                     ax.plot([g[0] for g in good], [g[1] for g in good], style, color=color,
                             marker="o", label=f"{label} ({profile})")
                 if bad:
-                    ax.plot(bad, [top] * len(bad), "x", color=color, markersize=9,
-                            label=f"{label} ({profile}) failed")
+                    # one row of crosses per controller and profile above the curves
+                    ax.plot(bad, [top * (1.0 + 0.07 * (2 * k + m))] * len(bad), "x" if m == 0 else "+",
+                            color=color, markersize=9, label=f"{label} ({profile}) failed")
         ax.set_xscale("log")
         ax.set_xlabel("end-effector position weight [1/m$^2$]")
         ax.set_ylabel("height RMSE [mm]" if scenario == "lift" else "door-angle RMSE [deg]")
