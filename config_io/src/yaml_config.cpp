@@ -507,6 +507,7 @@ void assign(YAML::Node root, const std::string& assignment, const std::string& f
     const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
     if (key.empty()) fail("expected key.path=value, got '" + assignment + "'");
     if (dot == std::string::npos) {
+      node.remove(key);  // a new key node: no line of the file's value is blamed for it
       node[key] = value;
       return;
     }

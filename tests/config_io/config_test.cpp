@@ -392,6 +392,31 @@ TEST(YamlConfig, MissingFile) {
   EXPECT_EQ(errorOf([&] { loadYamlFile(dir.path()); }), dir.path() + ": cannot open file");
 }
 
+// Assignments over a file (aimpc run --set): new and existing keys, nested maps created, the
+// value checked by the readers as if it were in the file (without the file's line for it), and
+// malformed assignments named.
+TEST(YamlConfig, AssignmentsOverAFile) {
+  const TempDir dir;
+  const std::string file = dir.write("s.yaml", "door:\n  weight: 1.0e5\n  side: left\n");
+  const YamlDocument doc =
+      loadYamlFile(file, {"door.weight=1e3", "door.scene.yaw_deg=25", "extra=[1, 2]"});
+  const YamlNode door = doc.root().child("door");
+  EXPECT_EQ(door.number("weight"), 1e3);
+  EXPECT_EQ(door.string("side"), "left");
+  EXPECT_EQ(door.child("scene").number("yaw_deg"), 25.0);
+  EXPECT_EQ(doc.root().numbers("extra", 2), (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(errorOf([&] {
+              loadYamlFile(file, {"door.weight=abc"}).root().child("door").number("weight");
+            }),
+            file + ": door.weight: expected a number, got 'abc'");
+  EXPECT_EQ(errorOf([&] { loadYamlFile(file, {"door.weight"}); }),
+            file + ": --set: expected key.path=value, got 'door.weight'");
+  EXPECT_EQ(errorOf([&] { loadYamlFile(file, {"door.side.x=1"}); }),
+            file + ": --set: 'door.side' is not a map");
+  EXPECT_EQ(errorOf([&] { loadYamlFile(file, {"door..x=1"}); }),
+            file + ": --set: expected key.path=value, got 'door..x=1'");
+}
+
 TEST(YamlConfig, LoadsFile) {
   const TempDir dir;
   const std::string file = dir.write("mpc.yaml", "horizon: 1.5\nsteps: 0\n");
