@@ -1,7 +1,7 @@
 # The bench targets as a small library of their own, so that tests check them on known inputs.
 add_library(aimpc_paper_targets STATIC src/paper_targets.cpp)
 target_include_directories(aimpc_paper_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(aimpc_paper_targets PUBLIC fmt::fmt)
+target_link_libraries(aimpc_paper_targets PUBLIC fmt::fmt PRIVATE aimpc::sim)
 set_target_properties(aimpc_paper_targets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(aimpc src/main.cpp src/bench_dynamics.cpp src/bench_mpc.cpp src/bench_paper.cpp

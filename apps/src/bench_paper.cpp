@@ -16,6 +16,7 @@
 
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
+#include "aimpc/sim/statistics.h"
 #include "paper_targets.h"
 #include "run_command.h"
 
@@ -196,9 +197,7 @@ double median(const Cell& c, Metric m) {
   std::vector<double> v;
   for (const Job* j : c)
     v.push_back(m(j->summary));
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+  return sim::percentile(std::move(v), 0.5);
 }
 double worst(const Cell& c, Metric m) {
   double w = -INFINITY;

@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+
+#include "aimpc/sim/statistics.h"
 
 namespace aimpc::apps {
 namespace {
@@ -44,9 +47,7 @@ double median(const Cell& c, Metric m) {
   std::vector<double> v;
   for (const RunMetrics& r : c)
     v.push_back(m(r));
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+  return sim::percentile(std::move(v), 0.5);
 }
 bool allSucceeded(const Cell& c) {
   return std::all_of(c.begin(), c.end(), [](const RunMetrics& r) { return r.succeeded; });

@@ -49,16 +49,16 @@ DoorEkf::DoorEkf(const Prior& prior, const Settings& settings)
 
   require(finiteNonNegative(p.direction_from_motion),
           "prior.direction_from_motion must be finite and >= 0");
-  grasp_prior_ = p.grasp_position;
   reset();
 }
 
-void DoorEkf::initialize(const Eigen::Vector2d& n, double angle, double rate) {
+void DoorEkf::initialize(const Eigen::Vector2d& grasp, const Eigen::Vector2d& n, double angle,
+                         double rate) {
   const Prior& p = prior_;
   n_ = n.normalized();
   const Eigen::Vector2d left(-n_.y(), n_.x());  // R(+90 deg) n
   u0_ = -sigma() * left;
-  state_ << p.grasp_position - p.radius * u0_, p.radius, angle, rate, 0.0;
+  state_ << grasp - p.radius * u0_, p.radius, angle, rate, 0.0;
   // e = delta_r a + delta_psi b + [delta_c; 0; 0] over (c, r, psi) (see the header).
   State a = State::Zero(), b = State::Zero();
   a << -u0_, 1.0, 0.0, 0.0, 0.0;
@@ -71,8 +71,7 @@ void DoorEkf::initialize(const Eigen::Vector2d& n, double angle, double rate) {
 }
 
 void DoorEkf::reset() {
-  prior_.grasp_position = grasp_prior_;
-  initialize(prior_.opening_direction, prior_.angle, prior_.angular_rate);
+  initialize(prior_.grasp_position, prior_.opening_direction, prior_.angle, prior_.angular_rate);
   window_.fill(Eigen::Vector2d::Zero());
   start_sum_.setZero();
   window_sum_.setZero();
@@ -103,9 +102,7 @@ void DoorEkf::directionFromMotion(const Eigen::Vector2d& z) {
   const Eigen::Vector2d n = Eigen::Rotation2Dd(-sigma() * 0.5 * arcAngle(chord)) * (d / chord);
   const Eigen::Vector2d n_prior = prior_.opening_direction.normalized();
   yaw_offset_ = std::atan2(n_prior.x() * n.y() - n_prior.y() * n.x(), n_prior.dot(n));
-  const double rate = angularRate();
-  prior_.grasp_position = start;
-  initialize(n, arcAngle((z - start).norm()), rate);
+  initialize(start, n, arcAngle((z - start).norm()), angularRate());
   direction_found_ = true;
 }
 

@@ -94,7 +94,7 @@ class DoorEkf {
     // [m], >= 0: 0 trusts opening_direction (up to yaw_std). > 0: the door's yaw is unknown;
     // once the mean of the latest 50 measurements is this far from the mean of the first 50
     // (the closed door), the filter restarts from that chord: n = its direction turned back by
-    // half its arc angle, grasp_position = the first mean, theta = the arc angle of the latest
+    // half its arc angle, the closed handle = the first mean, theta = the arc angle of the latest
     // measurement, the current rate (a rough prior: the robot knows the hinge side, not where).
     // Until then the updates correct only theta and thetadot (the gain's rows of c, r and psi
     // are zero; the Joseph form keeps P consistent): motion off the prior's tangent would
@@ -166,8 +166,10 @@ class DoorEkf {
   Eigen::Vector2d leafDirectionAt(double phi) const;  // u(phi)
   Eigen::Vector2d tangentAt(double phi) const;        // t(phi)
   double sigma() const { return prior_.hinge_side; }
-  // State and covariance of the prior with opening direction n, angle and rate.
-  void initialize(const Eigen::Vector2d& n, double angle, double rate);
+  // State and covariance of the prior with the closed handle at grasp, opening direction n,
+  // angle and rate.
+  void initialize(const Eigen::Vector2d& grasp, const Eigen::Vector2d& n, double angle,
+                  double rate);
   void directionFromMotion(const Eigen::Vector2d& z);
   static constexpr int kMotionWindow = 50;  // measurements averaged at each end of the chord
 
@@ -179,7 +181,6 @@ class DoorEkf {
   Eigen::Vector2d last_innovation_ = Eigen::Vector2d::Zero();
   std::size_t skipped_non_finite_ = 0;
   double yaw_offset_ = 0.0;
-  Eigen::Vector2d grasp_prior_ = Eigen::Vector2d::Zero();
   std::array<Eigen::Vector2d, kMotionWindow> window_{};
   Eigen::Vector2d start_sum_ = Eigen::Vector2d::Zero(), window_sum_ = Eigen::Vector2d::Zero();
   std::size_t motion_count_ = 0;
