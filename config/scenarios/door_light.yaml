@@ -26,6 +26,13 @@ door:
   nominal_radius: 0.75       # [m] the EKF's prior radius
   ball_arc: true             # the ball follows the handle's arc (clears the frame)
   ball_weight: 1000.0        # [1/m^2] MPC weight of the ball position (default 100)
+  # handle_height: 0.96      # [m] the handle's height as the task is told it; set = an
+                             # approach first (the grasp point moves there, gripper open)
+  # approach_time: 2.0       # [s] its duration (default 2.0), added before the door plan
+  # scene:                   # the truth door (the robot is not told): optional overrides
+  #   handle_height: 0.96    # [m] in 0.3..2.0, on the leaf (door.xml: 1.16, the gripper's)
+  #   hinge_side: left       # left | right
+  #   yaw_deg: 0.0           # [deg] in -60..60, about the handle
   position_weight: 1.0e5     # [1/m^2]
   orientation_weight: 50.0   # [-]
 loop:

@@ -76,6 +76,10 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.door_yaw_std = door.numberOr("yaw_std", s.door_yaw_std, inRange(1e-6, 1.0));
     s.door_replan_time_constant =
         door.numberOr("replan_time_constant", s.door_replan_time_constant, inRange(0.0, 100.0));
+    if (door.has("handle_height"))
+      s.door_handle_height = door.number("handle_height", inRange(0.3, 2.0));
+    s.door_approach_time =
+        door.numberOr("approach_time", s.door_approach_time, Range{0.0, 30.0, false, true});
     s.ee_position_weight = door.number("position_weight", nonNegative());
     s.ee_orientation_weight = door.number("orientation_weight", nonNegative());
     if (door.has("scene")) {
@@ -93,6 +97,7 @@ sim::Scenario readScenario(const YamlNode& node) {
       opt("hinge_frictionloss", p.hinge_frictionloss, nonNegative());
       opt("hinge_stiffness", p.hinge_stiffness, nonNegative());
       opt("handle_radius", p.handle_radius, greaterThan(0.0));
+      opt("handle_height", p.handle_height, inRange(0.3, 2.0));
       p.hinge_side = o.choiceOr("hinge_side", "left", {"left", "right"}) == "left" ? 1 : -1;
       p.yaw = o.numberOr("yaw_deg", 0.0, inRange(-60.0, 60.0)) * M_PI / 180.0;
       o.finish();

@@ -22,7 +22,7 @@ const char* toString(Mode mode) {
   return "unknown";
 }
 
-Mode ModeMachine::step(double tau, bool grasps, bool motion_done) {
+Mode ModeMachine::step(double tau, bool grasps, bool motion_done, double grasp_time) {
   if (abort_pending_) {
     abort_pending_ = false;
     if (mode_ != Mode::kStop && mode_ != Mode::kRelease) {
@@ -33,14 +33,26 @@ Mode ModeMachine::step(double tau, bool grasps, bool motion_done) {
   switch (mode_) {
     case Mode::kBalance:
       if (tau >= -1e-12) {
-        mode_ = grasps ? Mode::kGrasp : Mode::kApproach;
-        grasped_ = grasps;
+        const bool now = grasps && tau >= grasp_time - 1e-12;
+        mode_ = now ? Mode::kGrasp : Mode::kApproach;
+        grasped_ = now;
+        grasp_pending_ = grasps && !now;
       }
       break;
     case Mode::kGrasp:
       mode_ = Mode::kInteract;
       break;
     case Mode::kApproach:
+      if (grasp_pending_) {
+        if (tau >= grasp_time - 1e-12) {
+          mode_ = Mode::kGrasp;
+          grasped_ = true;
+          grasp_pending_ = false;
+        }
+      } else if (motion_done) {
+        mode_ = Mode::kHold;
+      }
+      break;
     case Mode::kInteract:
       if (motion_done) mode_ = Mode::kHold;
       break;
@@ -49,6 +61,7 @@ Mode ModeMachine::step(double tau, bool grasps, bool motion_done) {
     case Mode::kRelease:
       mode_ = Mode::kStop;
       grasped_ = false;
+      grasp_pending_ = false;
       break;
     case Mode::kStop:
       break;

@@ -81,7 +81,13 @@ void TaskReference::state(double t, Eigen::Ref<Eigen::VectorXd> x) const {
 Eigen::Vector3d TaskReference::eePosition(double t) const {
   t = std::min(t, frozen_);
   if (s_.task == TaskType::kDoor) {
-    if (!door_->started() || t < 0.0) return ee0_;
+    if (t < 0.0) return ee0_;
+    if (!door_->started()) {  // the approach to the handle's height, or waiting for the grasp
+      if (!std::isfinite(s_.door_handle_height)) return ee0_;
+      double a, da;
+      quintic(t / s_.door_approach_time, a, da);
+      return {ee0_.x(), ee0_.y(), ee0_.z() + a * (s_.door_handle_height - ee0_.z())};
+    }
     double th, thd, thdd;
     doorAngle(t, th, thd, thdd);
     return door_->gripperPosition(th);

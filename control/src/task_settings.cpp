@@ -1,5 +1,7 @@
 #include "aimpc/control/task_settings.h"
 
+#include <cmath>
+
 namespace aimpc::control {
 
 const char* toString(TaskType t) {
@@ -20,8 +22,13 @@ const char* toString(TaskType t) {
   return "unknown";
 }
 
-bool graspsAtStart(TaskType t) {
+bool graspsObject(TaskType t) {
   return t == TaskType::kPush || t == TaskType::kDoor || t == TaskType::kLift;
+}
+
+double graspTime(const TaskSettings& s) {
+  return s.task == TaskType::kDoor && std::isfinite(s.door_handle_height) ? s.door_approach_time
+                                                                          : 0.0;
 }
 
 }  // namespace aimpc::control

@@ -162,17 +162,17 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
   diag_.reference = x_start_;
 }
 
-void WholeBodyController::startTask(const Eigen::Vector3d& ee, const Eigen::VectorXd& x) {
+void WholeBodyController::startTask(const Eigen::Vector3d& ee, const Eigen::VectorXd& x,
+                                    bool grasp) {
   task_->rebaseEndEffector(ee);
   const TaskType type = config_.task.task;
+  Eigen::Vector2d ball(ee.x(), ee.y());
   if (robot_->hasOmniwheels()) {
     const auto& w = robot_->omniwheels();
-    const Eigen::Vector2d ball(x[w.dof_x], x[w.dof_y]);
+    ball = Eigen::Vector2d(x[w.dof_x], x[w.dof_y]);
     if (type == TaskType::kPush || type == TaskType::kDoor) task_->rebaseBall(ball);
-    if (door_) door_->start(ee, ball);
-  } else if (door_) {
-    door_->start(ee, Eigen::Vector2d(ee.x(), ee.y()));
   }
+  if (door_ && grasp) door_->start(ee, ball);
 }
 
 void WholeBodyController::updateForceEstimate(const SensorReadings& readings) {
@@ -191,7 +191,7 @@ void WholeBodyController::updateMpc(double t) {
   task_->fill(t, s.settle_time, span_, ref_);
   params_.head(nv_) = offset_;
   if (env_dynamics_) {
-    params_[nv_] = task_started_ ? 1.0 : 0.0;
+    params_[nv_] = engaged_ ? 1.0 : 0.0;
     params_[nv_ + 1] = t;
     model::packEnvironmentParameters(diag_.environment,
                                      params_.tail(model::kPackedEnvironmentSize));
@@ -210,11 +210,16 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   const Eigen::VectorXd& x = estimator_.state();
 
   const Mode before = modes_.mode();
-  const Mode mode = modes_.step(tau, graspsAtStart(s.task), task_->motionDone(tau));
+  const bool grasps = graspsObject(s.task);
+  const Mode mode = modes_.step(tau, grasps, task_->motionDone(tau), graspTime(s));
   const bool starting = !task_started_ && modes_.taskActive();
   if (starting) task_started_ = true;
+  // the interaction begins with the task, or with the grasp for a task that grasps
+  const bool engaging = !engaged_ && (grasps ? mode == Mode::kGrasp : starting);
+  if (engaging) engaged_ = true;
   if (mode == Mode::kStop && before != Mode::kStop) task_->freeze(tau);
   const bool running = task_started_ && mode != Mode::kStop && mode != Mode::kRelease;
+  const bool interacting = running && engaged_;
   diag_.task_time = tau;
   diag_.ee_reference = task_->eePosition(tau);
   diag_.ee_tracking = task_->reaching(tau);
@@ -223,12 +228,12 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   model::forwardKinematics(*robot_, kin_, x.head(nv_));
   model::frameJacobians(*robot_, kin_, grasp_, jee_, jee_rot_);
   const Eigen::Vector3d ee = model::framePose(*robot_, kin_, grasp_).translation;
-  if (starting)  // the references start at the measured pose
-    startTask(ee, x);
-  else if (door_ && running)
+  if (starting || engaging)  // the references start at the measured pose
+    startTask(ee, x, engaging);
+  else if (door_ && interacting)
     door_->update(dt, ee);
   if (running) task_->setNow(tau);
-  diag_.door = door_ && task_started_;
+  diag_.door = door_ && door_->started();
   if (diag_.door) {
     diag_.door_desired = door_->desiredAngle();
     diag_.door_estimated = door_->estimatedAngle();
@@ -237,7 +242,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   }
 
   updateForceEstimate(readings);
-  if (config_.interaction && running) {
+  if (config_.interaction && interacting) {
     const interaction::InteractionTask it = task_->interactionTask(tau);
     interaction::InteractionMeasurement im;
     im.p = ee;
@@ -255,7 +260,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
     diag_.terms = interaction::InteractionTerms{};
   }
   // Model offset from the commanded torques, frozen once an interaction starts.
-  if (offset_observer_ && !(config_.interaction && task_started_)) {
+  if (offset_observer_ && !(config_.interaction && engaged_)) {
     if (tick_ == 0) {
       offset_observer_->reset(x.head(nv_), x.tail(nv_));
     } else {

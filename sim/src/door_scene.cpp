@@ -202,6 +202,7 @@ void applyDoorParameters(mjModel* m, const DoorSceneParameters& p) {
   checkValue(p.hinge_frictionloss, "hinge_frictionloss", false);
   checkValue(p.hinge_stiffness, "hinge_stiffness", false);
   checkValue(p.handle_radius, "handle_radius", true);
+  checkValue(p.handle_height, "handle_height", true);
   if (p.hinge_side != 1 && p.hinge_side != -1)
     throw std::invalid_argument(fmt::format(
         "DoorSceneParameters.hinge_side = {}: must be +1 (left) or -1 (right)", p.hinge_side));
@@ -261,12 +262,13 @@ void applyDoorParameters(mjModel* m, const DoorSceneParameters& p) {
           "DoorSceneParameters.leaf_width / handle_radius: the handle at {} m from the hinge "
           "must lie on the leaf (hinge edge at {} m, width {} m)",
           -handle_y, 0.0 - y_edge, w));
-    if (!(z_bottom < hsite[2] && hsite[2] < z_bottom + h))
-      throw std::invalid_argument(fmt::format(
-          "DoorSceneParameters.leaf_height = {}: the handle at height {} m must lie on the leaf "
-          "(bottom edge at {} m)",
-          h, hsite[2], z_bottom));
   }
+  const double handle_z = p.handle_height.value_or(hsite[2]);
+  if ((geometry || p.handle_height) && !(z_bottom < handle_z && handle_z < z_bottom + h))
+    throw std::invalid_argument(fmt::format(
+        "DoorSceneParameters.leaf_height / handle_height: the handle at height {} m must lie on "
+        "the leaf (from {} m to {} m)",
+        handle_z, z_bottom, z_bottom + h));
 
   // frame geoms: bounds in the closed-leaf frame; y bounds on the free-edge side of the slab's
   // middle follow the free edge, the others the hinge edge; z bounds above the slab's top
@@ -358,6 +360,12 @@ void applyDoorParameters(mjModel* m, const DoorSceneParameters& p) {
   if (p.box_position) {
     for (int k = 0; k < 3; ++k)
       m->body_pos[3 * box + k] = (*p.box_position)[k];
+  }
+  if (p.handle_height) {
+    const double dz = *p.handle_height - hsite[2];
+    hsite[2] = *p.handle_height;
+    for (const int g : ids.handle_geoms)
+      m->geom_pos[3 * g + 2] += dz;
   }
   if (p.hinge_damping) m->dof_damping[ids.dof] = *p.hinge_damping;
   if (p.hinge_frictionloss) m->dof_frictionloss[ids.dof] = *p.hinge_frictionloss;

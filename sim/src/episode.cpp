@@ -80,6 +80,10 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
       solve_ms.push_back(controller.lastMpcUpdate().solve_ms);
     }
     world.act(command, tau);
+    if (!world.graspMiss().empty()) {
+      r.fault = fmt::format("grasp missed at t = {:.3f} s: {}", t, world.graspMiss());
+      break;
+    }
     metrics.observeTick(tau, controller.diagnostics(), x, world);
     if (const std::string c = world.hasDoor() ? world.frameContact() : ""; !c.empty()) {
       r.frame_contact = true;

@@ -54,7 +54,7 @@ World::World(const Scenario& scenario, const SimProfile& profile, const RobotSpe
   if (!robot.wrist_servo.empty())
     wrist_servo_ = requireId(m, mjOBJ_ACTUATOR, robot.wrist_servo, "wrist servo");
   if (scenario.payload_mass > 0.0) {
-    if (control::graspsAtStart(scenario.task))
+    if (control::graspsObject(scenario.task))
       payload_pending_ = true;
     else
       addPayload();
@@ -94,10 +94,22 @@ void World::setGrasp(bool on) {
     payload_pending_ = false;
   }
   if (grasp_eq_ < 0) return;
-  if (on)
-    connectAtCurrentPose(m, data_.get(), grasp_eq_, grasp_site_);
-  else
+  if (!on) {
     m->eq_active[grasp_eq_] = 0;
+    return;
+  }
+  if (door_) {
+    const Eigen::Map<const Eigen::Vector3d> site(data_->site_xpos + 3 * grasp_site_);
+    const double miss = (site - door().handle).norm();
+    if (miss > kHandleCaptureRadius) {
+      grasp_miss_ = fmt::format(
+          "the gripper closed {:.3f} m from the door handle (it catches it within {:.3f} m): "
+          "the handle is at height {:.3f} m, the grasp point at {:.3f} m",
+          miss, kHandleCaptureRadius, door().handle.z(), site.z());
+      return;
+    }
+  }
+  connectAtCurrentPose(m, data_.get(), grasp_eq_, grasp_site_);
 }
 
 const control::SensorReadings& World::sense() {

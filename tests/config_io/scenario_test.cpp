@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "aimpc/config/mpc_settings.h"
 
 namespace aimpc::config {
@@ -62,6 +66,36 @@ TEST(Scenario, BadProfileValuesNameTheKey) {
                 .find("must be an integer"),
             std::string::npos);
   EXPECT_NE(errorOf(std::string(kBase) + "profile: {imu_noise: 0.1}\n").find("imu_noise"),
+            std::string::npos);
+}
+
+TEST(Scenario, HandleHeightOfTheSceneAndOfTheTask) {
+  const sim::Scenario nominal = readScenario(loadYamlFile(scenarioPath("door_light")).root());
+  EXPECT_TRUE(std::isnan(nominal.door_handle_height)) << "the handle is at the gripper";
+  EXPECT_FALSE(nominal.door_overrides.handle_height.has_value());
+  EXPECT_DOUBLE_EQ(control::graspTime(nominal), 0.0);
+
+  const YamlDocument set = loadYamlFile(
+      scenarioPath("door_light"),
+      {"door.handle_height=0.9", "door.approach_time=1.5", "door.scene.handle_height=0.92"});
+  const sim::Scenario s = readScenario(set.root());
+  EXPECT_DOUBLE_EQ(s.door_handle_height, 0.9);
+  EXPECT_DOUBLE_EQ(s.door_approach_time, 1.5);
+  ASSERT_TRUE(s.door_overrides.handle_height.has_value());
+  EXPECT_DOUBLE_EQ(*s.door_overrides.handle_height, 0.92);
+  EXPECT_DOUBLE_EQ(control::graspTime(s), 1.5);
+
+  const auto error = [](const std::vector<std::string>& assignments) {
+    try {
+      readScenario(loadYamlFile(scenarioPath("door_light"), assignments).root());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_NE(error({"door.handle_height=5"}).find("door.handle_height"), std::string::npos);
+  EXPECT_NE(error({"door.approach_time=0"}).find("door.approach_time"), std::string::npos);
+  EXPECT_NE(error({"door.scene.handle_height=-1"}).find("door.scene.handle_height"),
             std::string::npos);
 }
 

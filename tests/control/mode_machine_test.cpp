@@ -32,6 +32,31 @@ TEST(ModeMachine, TaskWithoutGraspApproachesThenHoldsWithTheGripperOpen) {
   EXPECT_FALSE(m.grasping());
 }
 
+TEST(ModeMachine, GraspLaterApproachesWithTheGripperOpenThenGraspsAtItsTime) {
+  ModeMachine m;
+  EXPECT_EQ(m.step(-1e-3, true, false, 2.0), Mode::kBalance);
+  EXPECT_EQ(m.step(0.0, true, false, 2.0), Mode::kApproach);
+  EXPECT_FALSE(m.grasping());
+  EXPECT_TRUE(m.taskActive());
+  // a motion that is "done" before the grasp (nothing started yet) does not end the approach
+  EXPECT_EQ(m.step(1.999, true, true, 2.0), Mode::kApproach);
+  EXPECT_FALSE(m.grasping());
+  EXPECT_EQ(m.step(2.0, true, false, 2.0), Mode::kGrasp);
+  EXPECT_TRUE(m.grasping());
+  EXPECT_EQ(m.step(2.001, true, false, 2.0), Mode::kInteract);
+  EXPECT_EQ(m.step(8.0, true, true, 2.0), Mode::kHold);
+  EXPECT_TRUE(m.grasping());
+}
+
+TEST(ModeMachine, AbortDuringTheApproachStopsWithoutEverGrasping) {
+  ModeMachine m;
+  m.step(0.0, true, false, 2.0);
+  m.abort();
+  EXPECT_EQ(m.step(0.5, true, false, 2.0), Mode::kStop);
+  EXPECT_EQ(m.step(3.0, true, false, 2.0), Mode::kStop);
+  EXPECT_FALSE(m.grasping());
+}
+
 TEST(ModeMachine, AbortWhileHoldingReleasesForOneTickThenStops) {
   ModeMachine m;
   m.step(0.0, true, false);

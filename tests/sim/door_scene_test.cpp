@@ -294,6 +294,45 @@ TEST(DoorScene, GeometryOverridesMoveLeafHingeAndFrameTogether) {
   EXPECT_EQ(frameContacts(m.get(), d.get()), 0);
 }
 
+TEST(DoorScene, HandleHeightMovesTheHandleAlongTheLeafOnly) {
+  MjModelPtr m = loadModel(doorModelPath());
+  MjDataPtr d0 = makeData(m.get());
+  setStart(m.get(), d0.get());
+  const DoorTruth t0 = doorTruth(m.get(), d0.get());
+  const int bar = mj_name2id(m.get(), mjOBJ_GEOM, "door_handle_bar");
+  ASSERT_GE(bar, 0);
+  const double bar_z0 = d0->geom_xpos[3 * bar + 2];
+  const int leaf = mj_name2id(m.get(), mjOBJ_BODY, "door_leaf");
+  const double inertia0 = m->body_inertia[3 * leaf + 2];
+
+  DoorSceneParameters p;
+  p.handle_height = 0.96;
+  applyDoorParameters(m.get(), p);
+  MjDataPtr d = makeData(m.get());
+  setStart(m.get(), d.get());
+  const DoorTruth t = doorTruth(m.get(), d.get());
+  EXPECT_NEAR(t0.handle.z(), 1.16, 1e-12) << "door.xml's handle";
+  EXPECT_NEAR(t.handle.z(), 0.96, 1e-12);
+  EXPECT_NEAR(t.handle.x(), t0.handle.x(), 1e-12);
+  EXPECT_NEAR(t.handle.y(), t0.handle.y(), 1e-12);
+  EXPECT_NEAR(d->geom_xpos[3 * bar + 2], bar_z0 - 0.2, 1e-12) << "the visual handle follows";
+  EXPECT_NEAR((t.hinge - t0.hinge).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(t.radius, t0.radius, 1e-12);
+  EXPECT_DOUBLE_EQ(m->body_inertia[3 * leaf + 2], inertia0) << "the handle is massless";
+
+  // a handle off the 2 m leaf (bottom edge 0.01 m) is rejected, naming the field
+  MjModelPtr m2 = loadModel(doorModelPath());
+  for (const double z : {0.005, 2.05}) {
+    p.handle_height = z;
+    try {
+      applyDoorParameters(m2.get(), p);
+      ADD_FAILURE() << z << ": no exception";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("handle_height"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(DoorScene, RejectsBadValuesNamingTheFieldAndChangesNothing) {
   MjModelPtr m = loadModel(doorModelPath());
   const int dof = m->jnt_dofadr[mj_name2id(m.get(), mjOBJ_JOINT, "door_hinge")];

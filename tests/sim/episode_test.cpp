@@ -2,10 +2,14 @@
 // in the `sim` and `hardware` profiles, with the acceptance figures; reproducibility.
 #include "aimpc/sim/episode.h"
 #include "aimpc/sim/recorder.h"
+#include "aimpc/sim/world.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -242,6 +246,60 @@ TEST(Door, TurnedAndRightHingedDoorsOpenFromARoughPrior) {
     EXPECT_LT(r.door_rmse_true_deg, 1.5) << what;
     EXPECT_NEAR(r.door_yaw_estimated_deg, yaw_deg, 1.0) << what;
   }
+}
+
+// The handle 0.2 m below the gripper's start (door.scene.handle_height): told the height, the
+// task approaches it with the gripper open, grasps at the end of the approach (the logged
+// grasp point is at the handle when the robot first interacts) and opens the door as the
+// nominal one; not told, the gripper closes on air and the run ends with a fault naming the
+// miss and both heights.
+TEST(Door, HandleAtAnotherHeightIsApproachedThenOpened) {
+  RunOptions o = options("door_light", "sim", "mrac");
+  o.scenario.door_overrides.handle_height = 0.96;
+  o.scenario.door_handle_height = 0.96;
+  o.scenario.duration += o.scenario.door_approach_time;
+  std::ostringstream log, timing;
+  const RunSummary r = runEpisode(o, log, timing);
+  ASSERT_TRUE(r.succeeded()) << r.fault;
+  EXPECT_LT(std::abs(r.door_final_error_true_deg), 1.0);
+  EXPECT_LT(r.door_rmse_true_deg, 1.5);
+  EXPECT_GT(r.door_max_angle_deg, 69.0);
+
+  std::istringstream in(log.str());
+  std::string header, line;
+  std::getline(in, header);
+  const auto column = [&](const std::string& name) {
+    int i = 0;
+    for (std::size_t a = 0, b; a <= header.size(); a = b + 1, ++i) {
+      b = std::min(header.find(',', a), header.size());
+      if (header.substr(a, b - a) == name) return i;
+    }
+    return -1;
+  };
+  const int ee_z = column("ee_z"), mode = column("mode");
+  ASSERT_GE(ee_z, 0);
+  double z_start = NAN, z_grasp = NAN;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+      b = std::min(line.find(',', a), line.size());
+      f.push_back(line.substr(a, b - a));
+    }
+    if (f[mode] == "approach" && std::isnan(z_start)) z_start = std::stod(f[ee_z]);
+    if (f[mode] == "interact") {
+      z_grasp = std::stod(f[ee_z]);
+      break;
+    }
+  }
+  EXPECT_NEAR(z_start, 1.16, 0.02) << "the approach starts at the gripper's height";
+  EXPECT_NEAR(z_grasp, 0.96, kHandleCaptureRadius) << "and grasps at the handle's";
+
+  o.scenario.door_handle_height = std::numeric_limits<double>::quiet_NaN();
+  const RunSummary missed = run(o);
+  EXPECT_FALSE(missed.succeeded());
+  EXPECT_NE(missed.fault.find("grasp missed"), std::string::npos) << missed.fault;
+  EXPECT_NE(missed.fault.find("0.960 m"), std::string::npos) << missed.fault;
+  EXPECT_LT(missed.sim_time, o.scenario.settle_time + 0.01) << "it ends at the grasp";
 }
 
 }  // namespace

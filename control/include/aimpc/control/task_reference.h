@@ -8,7 +8,9 @@
 //   push:    grasp point and ball move push_distance along interaction_direction on the
 //            time-optimal rest-to-rest profile (tasks/time_optimal_profile.h);
 //   door:    door angle from tasks::DoorTask's profile, the gripper on the estimated arc and the
-//            ball on its own arc (DoorTask::ballPosition);
+//            ball on its own arc (DoorTask::ballPosition), from the grasp on; before it (with
+//            door_handle_height) the grasp point rises or sinks to the handle's height on a
+//            quintic in door_approach_time, the ball held;
 //   lift:    the grasp point rises lift_height from lift_start on the time-optimal profile.
 // The grasp-point reference starts where the measured grasp point is at the task start
 // (rebaseEndEffector), the push's and door's ball reference where the ball is (rebaseBall).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -14,8 +15,14 @@ namespace aimpc::control {
 enum class TaskType { kBalance, kDrive, kReach, kPush, kDoor, kLift };
 
 const char* toString(TaskType t);
-// Tasks whose gripper grasps an object when the task starts (push, door, lift).
-bool graspsAtStart(TaskType t);
+// Tasks whose gripper grasps an object (push, door, lift): at the task start, or for a door
+// with door_handle_height at the end of its approach (graspTime).
+bool graspsObject(TaskType t);
+
+struct TaskSettings;
+// The task time [s] at which the gripper closes: door_approach_time for a door with
+// door_handle_height set, 0 for every other task that grasps.
+double graspTime(const TaskSettings& s);
 
 struct TaskSettings {
   TaskType task = TaskType::kBalance;
@@ -37,7 +44,8 @@ struct TaskSettings {
   // |a| <= push_max_acceleration
   double push_distance = 0.5;                                    // [m]
   double push_max_velocity = 0.15, push_max_acceleration = 0.3;  // [m/s], [m/s^2]
-  // door (paper IV.B): the gripper grasps the handle when the task starts and opens the door to
+  // door (paper IV.B): the gripper grasps the handle when the task starts (or after the
+  // approach below) and opens the door to
   // door_target_deg. The door-angle reference comes from the time-optimal profile
   // (|thetadot| <= door_max_rate, |thetaddot| <= door_max_acceleration) re-planned every tick;
   // the door EKF (tasks/door_ekf.h) estimates hinge, radius and angle from the measured grasp
@@ -60,6 +68,13 @@ struct TaskSettings {
   double door_replan_time_constant = 1.0;
   bool door_ball_arc = true;
   double door_ball_weight = 0.0;  // [1/m^2] Q of the ball position (0 = the default Q)
+  // The handle's height [m, world z] as the task is told it (by perception, or by the user);
+  // NaN = the handle is at the gripper when the task starts. When set, the task starts with an
+  // approach: the grasp point moves vertically to this height on a quintic rest-to-rest blend
+  // in door_approach_time [s] with the gripper open, then the gripper closes and the door plan
+  // starts (the door's xy prior stays the gripper's: the handle is where it grasps).
+  double door_handle_height = std::numeric_limits<double>::quiet_NaN();
+  double door_approach_time = 2.0;
   // lift (paper IV.C): the payload is grasped when the task starts; from lift_start on the
   // grasp point rises lift_height on a time-optimal rest-to-rest profile (|v| <=
   // lift_max_velocity, |a| <= lift_max_acceleration) and is held there.

@@ -116,7 +116,9 @@ class WholeBodyController {
   const ControllerConfig& config() const { return config_; }
 
  private:
-  void startTask(const Eigen::Vector3d& ee, const Eigen::VectorXd& x);
+  // The task's references start at the measured grasp point ee and state x; grasp: the
+  // gripper closes on this tick (the door task starts from it).
+  void startTask(const Eigen::Vector3d& ee, const Eigen::VectorXd& x, bool grasp);
   void updateForceEstimate(const SensorReadings& readings);
   void updateMpc(double t);
 
@@ -142,7 +144,7 @@ class WholeBodyController {
   Eigen::Vector3d lambda_ = Eigen::Vector3d::Zero();
   double span_ = 0.0;
   long tick_ = 0;
-  bool task_started_ = false;
+  bool task_started_ = false, engaged_ = false;
   Command command_;
   ControllerDiagnostics diag_;
 };

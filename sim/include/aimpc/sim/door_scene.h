@@ -51,6 +51,11 @@ struct DoorSceneParameters {
   // hinge, the leaf (with its box) and the frame opening move along the closed leaf's y axis
   // by r_new - r_old, so the handle ends up r_new from the hinge edge.
   std::optional<double> handle_radius;
+  // Handle height [m], in the leaf frame (door.xml: 1.16, the leaf frame's origin is on the
+  // floor, so this is the height above the floor); the handle site and the handle geoms move
+  // along the leaf's z, and must stay on the leaf. The handle then no longer sits at the
+  // gripper's start: the task needs its height (TaskSettings::door_handle_height) to get there.
+  std::optional<double> handle_height;
   // Placement of the whole door (leaf, box, handle and frame) after the edits above, about the
   // vertical line through the closed door's handle, so that the handle stays at the gripper:
   // hinge_side -1 mirrors the door (hinge on the robot's right, the leaf frame's -y; it still

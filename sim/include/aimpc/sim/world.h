@@ -7,6 +7,8 @@
 //   act():    the command's torques reach the motors after the profile's actuation latency; the
 //             gripper's close/open edge activates/deactivates the "grasp" connect equality
 //             (filled from the current poses) and, for a payload that is grasped, adds it;
+//             on a door the gripper catches the handle only within kHandleCaptureRadius of it
+//             (graspMiss() says by how much it missed);
 //             a scenario's disturbance force acts at the grasp point;
 //   step():   one mj_step; a MuJoCo warning ends the run as a fault naming it;
 //   truth:    the planning state read from the truth, tilt, grasp force, door angle, frame
@@ -36,6 +38,10 @@ namespace aimpc::sim {
 // body2 is set where the grasp site `site` is now, so the grasp holds without a jerk. Needs the
 // positions of mj_kinematics (after mj_forward or mj_step).
 void connectAtCurrentPose(mjModel* m, const mjData* d, int eq, int site);
+
+// [m] how far from the door handle (site door_handle) the grasp site may be when the gripper
+// closes and still catch it.
+inline constexpr double kHandleCaptureRadius = 0.03;
 
 class World {
  public:
@@ -67,6 +73,8 @@ class World {
   const Eigen::VectorXd& measuredTorque() const { return readings_.joint_torque; }
   const Eigen::Vector3d& disturbance() const { return disturbance_; }
   bool grasped() const { return grasped_; }
+  // "" or why the gripper's last close caught nothing (a door handle out of reach).
+  const std::string& graspMiss() const { return grasp_miss_; }
 
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -87,6 +95,7 @@ class World {
   int grasp_eq_ = -1, gripper_body_ = -1, grasp_site_ = -1, wrist_servo_ = -1;
   bool door_ = false, grasped_ = false, payload_pending_ = false;
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
+  std::string grasp_miss_;
 };
 
 }  // namespace aimpc::sim
