@@ -69,6 +69,11 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
       r.fault = fmt::format("fell over at t = {:.3f} s (tilt {:.1f} deg)", t, tilt);
     }
     if (step == steps || r.fell) break;
+    if (o.stop_requested && o.stop_requested->load(std::memory_order_relaxed)) {
+      r.interrupted = true;
+      r.fault = fmt::format("interrupted at t = {:.3f} s", t);
+      break;
+    }
 
     const control::Command& command = controller.update(t, world.sense());
     if (command.status == control::CommandStatus::kNonFinite) {

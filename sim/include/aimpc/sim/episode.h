@@ -13,6 +13,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -38,11 +39,15 @@ struct RunOptions {
   // Interaction controller (PD, MIAC or MRAC) feeding the MPC's environment model every tick;
   // null = none (the MPC then plans with the robot alone).
   std::shared_ptr<interaction::InteractionController> controller;
+  // When set and true (e.g. from a signal handler), the episode ends at the next tick boundary,
+  // after the row of that tick, with RunSummary::interrupted. Not owned; must outlive the run.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct RunSummary {
   bool fell = false;
   std::string fault;  // "" or what ended the run early
+  bool interrupted = false;  // ended by RunOptions::stop_requested (never a success)
   std::vector<std::string> sim_warnings;
   double max_tilt_deg = 0.0;                                       // after the settle phase
   double sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;  // [s], [s], sim / wall
@@ -77,7 +82,7 @@ struct RunSummary {
   double grasp_force_mean = 0.0, grasp_force_max = 0.0;
   // The environment terms the controller handed to the MPC at the end of the run.
   model::EnvironmentParameters environment;
-  bool succeeded() const { return !fell && !frame_contact && fault.empty(); }
+  bool succeeded() const { return !fell && !frame_contact && fault.empty() && !interrupted; }
 };
 
 // The controller's configuration for a scenario on a robot: the planning model of the robot
