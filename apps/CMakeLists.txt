@@ -5,6 +5,6 @@ target_link_libraries(aimpc_paper_targets PUBLIC fmt::fmt PRIVATE aimpc::sim)
 set_target_properties(aimpc_paper_targets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(aimpc src/main.cpp src/bench_dynamics.cpp src/bench_mpc.cpp src/bench_paper.cpp
-  src/run_command.cpp)
+  src/bench_faults.cpp src/run_command.cpp)
 target_link_libraries(aimpc PRIVATE aimpc_paper_targets aimpc::config aimpc::mpc aimpc::sim
-  aimpc::model CLI11::CLI11 fmt::fmt)
+  aimpc::model CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@ add_library(aimpc_config
   src/config_writer.cpp
   src/mpc_settings.cpp
   src/scenario.cpp
+  src/fault_settings.cpp
   src/controller_settings.cpp
   src/robot_spec.cpp)
 target_include_directories(aimpc_config PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

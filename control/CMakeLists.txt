@@ -5,7 +5,9 @@ add_library(aimpc_control
   src/task_reference.cpp
   src/mpc_driver.cpp
   src/state_estimator.cpp
+  src/fallback_balancer.cpp
+  src/safety_supervisor.cpp
   src/whole_body_controller.cpp)
 target_include_directories(aimpc_control PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(aimpc_control PUBLIC aimpc::tasks aimpc::interaction aimpc::mpc aimpc::ocp aimpc::model)
+target_link_libraries(aimpc_control PUBLIC aimpc::tasks aimpc::interaction aimpc::mpc aimpc::ocp aimpc::model PRIVATE fmt::fmt)
 add_library(aimpc::control ALIAS aimpc_control)

@@ -9,7 +9,8 @@ add_library(aimpc_sim
   src/recorder.cpp
   src/episode.cpp
   src/door_scene.cpp
-  src/sensor_model.cpp)
+  src/sensor_model.cpp
+  src/fault_injector.cpp)
 target_include_directories(aimpc_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(aimpc_sim PUBLIC aimpc::control aimpc::tasks aimpc::interaction aimpc::mpc aimpc::model mujoco::mujoco fmt::fmt)
 add_library(aimpc::sim ALIAS aimpc_sim)

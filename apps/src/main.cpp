@@ -10,6 +10,7 @@
 #include <exception>
 
 #include "bench_dynamics.h"
+#include "bench_faults.h"
 #include "bench_mpc.h"
 #include "bench_paper.h"
 #include "run_command.h"
@@ -68,6 +69,24 @@ int main(int argc, char** argv) {
   bench_paper->add_flag("--ablation", paper.ablation,
                         "also controller x end-effector weight x guide, one seed each");
 
+  aimpc::apps::BenchFaultsOptions faults;
+  auto* bench_faults = bench->add_subcommand(
+      "faults", "The fault catalogue (sensor, push, actuator, MPC, beyond-capacity cases)");
+  bench_faults->add_option("--out", faults.out, "output folder (default results/faults)");
+  bench_faults->add_option("--jobs", faults.jobs, "runs at a time (0 = one per hardware thread)")
+      ->check(CLI::Range(0, 256));
+  bench_faults->add_option("--profile", faults.profile, "sim | hardware (default hardware)")
+      ->check(CLI::IsMember({"sim", "hardware"}));
+  bench_faults->add_option("--seed", faults.seed, "random seed of the sensor noise");
+  bench_faults->add_option("--cases", faults.filter,
+                           "run only the cases whose name contains this text");
+  bench_faults
+      ->add_option("--grasp-force-limit", faults.grasp_force_limit,
+                   "[N] bound on the true grasp force of the beyond-capacity cases (default 150)")
+      ->check(CLI::Range(1.0, 1e4));
+  bench_faults->add_flag("--push-limit", faults.push_limit,
+                         "search the largest recovered push per direction instead");
+
   aimpc::apps::RunCommandOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run one closed-loop scenario in MuJoCo");
   run_cmd->add_option("--scenario", run.scenario, "NAME (config/scenarios/NAME.yaml) or FILE")
@@ -99,6 +118,7 @@ int main(int argc, char** argv) {
   try {
     if (run_cmd->parsed()) return aimpc::apps::runCommand(run);
     if (bench_paper->parsed()) return aimpc::apps::benchPaper(paper);
+    if (bench_faults->parsed()) return aimpc::apps::benchFaults(faults);
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));
     if (bench_mpc->parsed()) fmt::print("{}\n", aimpc::apps::benchMpc(mpc));
   } catch (const std::exception& e) {

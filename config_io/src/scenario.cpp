@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "aimpc/config/fault_settings.h"
 #include "aimpc/config/mpc_settings.h"
 
 namespace aimpc::config {
@@ -158,6 +159,7 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.disturbance_force = vec3(dist, "force", inRange(-1000.0, 1000.0));
     s.disturbance_start = dist.number("start", nonNegative());
   }
+  s.faults = readFaults(node);
   node.finish();
   return s;
 }

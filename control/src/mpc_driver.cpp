@@ -54,6 +54,14 @@ const mpc::Policy& MpcDriver::policy(double t) {
   return active_;
 }
 
+long MpcDriver::updates() const {
+  return thread_ ? thread_->updates() : sync_->updates();
+}
+
+long MpcDriver::failures() const {
+  return thread_ ? thread_->failures() : sync_->failures();
+}
+
 MpcStatistics MpcDriver::statistics() const {
   MpcStatistics s;
   if (thread_) {

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "aimpc/interaction/augmented_jacobian_force.h"
@@ -23,6 +24,8 @@ const char* toString(CommandStatus status) {
       return "bad_reading";
     case CommandStatus::kNonFinite:
       return "non_finite";
+    case CommandStatus::kStopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -87,7 +90,8 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
       offset_(Eigen::VectorXd::Zero(nv_)),
       last_torque_(Eigen::VectorXd::Zero(nu_)),
       jee_(3, nv_),
-      jee_rot_(3, nv_) {
+      jee_rot_(3, nv_),
+      supervisor_(config_.safety, config_.control_period > 0.0 ? config_.control_period : 1.0) {
   const TaskSettings& s = config_.task;
   if (grasp_ < 0)
     throw std::invalid_argument("controller: the planning model has no frame '" +
@@ -101,6 +105,8 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
                                 " s is not a whole multiple of the control period " +
                                 std::to_string(config_.control_period) + " s");
   n_base_ = robot_->hasOmniwheels() ? 5 : 0;
+  if (config_.safety.enabled)
+    fallback_.emplace(*robot_, x_start_, config_.control_period, config_.fallback);
 
   // The grasp-point pose at the start state with the base upright: the task's first reference.
   Eigen::VectorXd x_up = x_start_;
@@ -188,6 +194,14 @@ void WholeBodyController::updateForceEstimate(const SensorReadings& readings) {
 
 void WholeBodyController::updateMpc(double t) {
   const TaskSettings& s = config_.task;
+  if (config_.mpc_fault) {
+    const MpcFault fault = config_.mpc_fault(t);
+    if (fault != MpcFault::kNone) {
+      diag_.mpc_updated = false;
+      mpc_failed_ = fault == MpcFault::kFail;
+      return;
+    }
+  }
   task_->fill(t, s.settle_time, span_, ref_);
   params_.head(nv_) = offset_;
   if (env_dynamics_) {
@@ -198,6 +212,10 @@ void WholeBodyController::updateMpc(double t) {
   }
   mpc_->update(t, estimator_.state(), ref_, params_);
   if (tick_ == 0) mpc_->waitForFirstUpdate();
+  if (!mpc_->realtime()) {
+    mpc_failed_ = !mpc_->lastUpdate().published;
+    mpc_ok_ = !mpc_failed_;
+  }
 }
 
 const Command& WholeBodyController::update(double t, const SensorReadings& readings) {
@@ -269,15 +287,28 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
       offset_ += (dt * s.offset_observer_gain) * (offset_observer_->externalForce() - offset_);
     }
   }
-  diag_.mpc_updated = tick_ % mpc_every_ == 0;
+  mpc_failed_ = mpc_ok_ = false;
+  diag_.mpc_updated = tick_ % mpc_every_ == 0 && !fallback_engaged_;
   if (diag_.mpc_updated) updateMpc(t);
+  if (mpc_->realtime()) {  // what the thread did since the last tick
+    const long updates = mpc_->updates(), failures = mpc_->failures();
+    mpc_failed_ = mpc_failed_ || failures > mpc_failures_seen_;
+    mpc_ok_ = updates - failures > mpc_updates_seen_ - mpc_failures_seen_;
+    mpc_updates_seen_ = updates;
+    mpc_failures_seen_ = failures;
+  }
 
   // The low level: tau = u*(t) + K(t) (x - x*(t)), limited.
   const mpc::Policy& policy = mpc_->policy(t);
   Eigen::VectorXd& u = command_.torque;
+  bool saturated = false;
+  const bool readings_ok = command_.status != CommandStatus::kBadReading;
   if (policy.evaluate(t, x, u)) {
-    for (int k = 0; k < nu_; ++k)
-      u[k] = std::clamp(u[k], -robot_->input(k).limit, robot_->input(k).limit);
+    for (int k = 0; k < nu_; ++k) {
+      const double limit = robot_->input(k).limit;
+      saturated = saturated || std::abs(u[k]) >= limit;
+      u[k] = std::clamp(u[k], -limit, limit);
+    }
   } else {
     if (!policy.empty())
       command_.status = CommandStatus::kNonFinite;
@@ -285,6 +316,44 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
       command_.status = CommandStatus::kNoPolicy;
     u.setZero();
   }
+  diag_.policy_age =
+      policy.empty() ? std::numeric_limits<double>::quiet_NaN() : t - policy.times.front();
+
+  // The safety supervisor (safety_supervisor.h) on what this tick saw.
+  SafetyInputs in;
+  in.time = t;
+  in.state_finite = x.allFinite() && command_.status != CommandStatus::kNonFinite;
+  in.reading_ok = readings_ok;
+  if (robot_->hasOmniwheels()) {
+    const auto& w = robot_->omniwheels();
+    in.tilt = std::hypot(x[w.dof_pitch], x[w.dof_roll]);
+    in.tilt_rate = std::hypot(x[nv_ + w.dof_pitch], x[nv_ + w.dof_roll]);
+  }
+  in.policy_age = diag_.policy_age;
+  in.mpc_update_failed = mpc_failed_;
+  in.mpc_update_ok = mpc_ok_;
+  if (config_.interaction && interacting && t >= 5.0 / s.force_observer_gain)
+    in.force = lambda_.norm();
+  in.saturated = saturated;
+  in.door_gated = door_ && door_->started() && door_->ekf().gatedInARow() > 0;
+  if (interacting && diag_.ee_tracking) in.tracking_error = (ee - diag_.ee_reference).norm();
+  in.fallback_failed = fallback_failed_;
+  const SafetyAction action = supervisor_.step(in);
+  if (action >= SafetyAction::kAbort && !modes_.aborted()) modes_.abort();
+  diag_.fallback = false;
+  if (action == SafetyAction::kFallback && fallback_) {
+    if (!fallback_engaged_) fallback_->engage(x);
+    fallback_engaged_ = true;
+    fallback_failed_ = !fallback_->control(x, u);
+    diag_.fallback = true;
+    if (command_.status == CommandStatus::kNonFinite || command_.status == CommandStatus::kNoPolicy)
+      command_.status = CommandStatus::kOk;
+    if (fallback_failed_) command_.status = CommandStatus::kNonFinite;
+  } else if (action == SafetyAction::kStop) {
+    u.setZero();
+    command_.status = CommandStatus::kStopped;
+  }
+  command_.safety = action;
   last_torque_ = u;
   command_.mode = mode;
   command_.grasp = modes_.grasping();

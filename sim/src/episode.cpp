@@ -47,7 +47,15 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   World world(world_scenario, o.profile, spec, robot, control::initialState(robot, config.task),
               o.seed);
   config.control_period = world.timestep();
+  FaultInjector faults(sc.faults, robot, o.seed);
+  const double settle = sc.settle_time;
+  if (std::any_of(sc.faults.begin(), sc.faults.end(), [](const Fault& f) {
+        return f.kind == FaultKind::kMpcStall || f.kind == FaultKind::kMpcFailure;
+      }))
+    config.mpc_fault = [&faults, settle](double t) { return faults.mpcFault(t - settle); };
   control::WholeBodyController controller(config);
+  control::SensorReadings faulty_readings;
+  control::Command faulty_command;
   RunSummary r;
   EpisodeMetrics metrics(sc, robot, config.grasp_frame, r);
   Recorder recorder(robot, o.realtime, log, timing);
@@ -75,16 +83,33 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
       break;
     }
 
-    const control::Command& command = controller.update(t, world.sense());
+    const control::SensorReadings* readings = &world.sense();
+    if (!faults.empty()) {
+      faulty_readings = *readings;
+      faults.corruptReadings(tau, faulty_readings);
+      readings = &faulty_readings;
+    }
+    const control::Command& command = controller.update(t, *readings);
     if (command.status == control::CommandStatus::kNonFinite) {
       r.fault = fmt::format("non-finite control at t = {:.3f} s", t);
+      break;
+    }
+    if (command.status == control::CommandStatus::kStopped) {
+      r.fault = fmt::format("the safety supervisor stopped the robot at t = {:.3f} s", t);
       break;
     }
     if (controller.diagnostics().mpc_updated && !o.realtime) {
       recorder.timingRow(controller.lastMpcUpdate());
       solve_ms.push_back(controller.lastMpcUpdate().solve_ms);
     }
-    world.act(command, tau);
+    if (faults.empty()) {
+      world.act(command, tau);
+    } else {
+      faulty_command = command;
+      faults.corruptTorques(tau, faulty_command.torque);
+      world.setPushes(faults.basePush(tau), faults.gripperPush(tau));
+      world.act(faulty_command, tau);
+    }
     if (!world.graspMiss().empty()) {
       r.fault = fmt::format("grasp missed at t = {:.3f} s: {}", t, world.graspMiss());
       break;
@@ -110,6 +135,20 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
     if (o.realtime)
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
                                                      std::chrono::duration<double>(t + dt)));
+  }
+  const control::SafetySupervisor& safety = controller.safety();
+  for (std::size_t i = 0; i < safety.eventCount(); ++i) {
+    const control::SafetyEvent& e = safety.events()[i];
+    r.safety_events.push_back(
+        {e.time, control::toString(e.trigger), control::toString(e.action), e.value, e.limit});
+  }
+  r.safety_events_seen = static_cast<long>(safety.eventsSeen());
+  r.safety_aborted = safety.aborted();
+  if (r.safety_aborted) {
+    const control::SafetyEvent& e = safety.reason();
+    r.safety_reason = fmt::format("{} ({:.4g} over the limit {:.4g}) at t = {:.3f} s: {}",
+                                  control::toString(e.trigger), e.value, e.limit, e.time,
+                                  control::toString(e.action));
   }
   r.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   r.real_time_factor = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;

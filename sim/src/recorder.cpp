@@ -32,7 +32,7 @@ void Recorder::writeHeaders() {
     log_ << ",est_q_" << planning_.dof(i).name;
   for (int i = 0; i < nv; ++i)
     log_ << ",est_v_" << planning_.dof(i).name;
-  log_ << ",mode\n";
+  log_ << ",policy_age_s,safety,mode\n";
   timing_ << "time,solve_ms,status,iterations,cost\n";
   log_.precision(9);
   timing_.precision(9);
@@ -65,7 +65,8 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
        << d.door_estimated * 180.0 / M_PI << ',' << door_true_deg << ',' << d.door_remaining;
   for (int i = 0; i < d.x.size(); ++i)
     log_ << ',' << d.x[i];
-  log_ << ',' << control::toString(controller.mode()) << '\n';
+  log_ << ',' << d.policy_age << ',' << control::toString(controller.safety().action()) << ','
+       << control::toString(controller.mode()) << '\n';
 }
 
 void Recorder::timingRow(const control::MpcUpdateInfo& u) {

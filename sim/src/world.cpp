@@ -41,7 +41,7 @@ World::World(const Scenario& scenario, const SimProfile& profile, const RobotSpe
                         planning.input(k).name + "'");
   // Profile mismatch: the truth base differs from what the planning model believes.
   if (!robot.base_body.empty()) {
-    const int b = requireId(m, mjOBJ_BODY, robot.base_body, "base body");
+    const int b = base_body_ = requireId(m, mjOBJ_BODY, robot.base_body, "base body");
     m->body_mass[b] *= profile.base_mass_scale;
     for (int i = 0; i < 3; ++i) {
       m->body_inertia[3 * b + i] *= profile.base_mass_scale;
@@ -130,6 +130,11 @@ void World::act(const control::Command& command, double task_time) {
   // disturbance at the grasp point
   disturbance_ = task_time >= scenario_.disturbance_start ? scenario_.disturbance_force
                                                           : Eigen::Vector3d::Zero();
+  disturbance_ += gripper_push_;
+  if (base_body_ >= 0) {
+    Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * base_body_) = base_push_;
+    Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * base_body_ + 3).setZero();
+  }
   const Eigen::Map<const Eigen::Vector3d> at(d->site_xpos + 3 * grasp_site_);
   const Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * gripper_body_);
   Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * gripper_body_) = disturbance_;

@@ -46,6 +46,7 @@ DoorEkf::DoorEkf(const Prior& prior, const Settings& settings)
           "settings.radius_random_walk must be finite and >= 0");
   require(finiteNonNegative(s.angular_accel_psd),
           "settings.angular_accel_psd must be finite and >= 0");
+  require(s.gate_nis > 0.0, "settings.gate_nis must be > 0 (+inf: no gate)");
 
   require(finiteNonNegative(p.direction_from_motion),
           "prior.direction_from_motion must be finite and >= 0");
@@ -79,7 +80,8 @@ void DoorEkf::reset() {
   yaw_offset_ = 0.0;
   direction_found_ = prior_.direction_from_motion <= 0.0;
   last_innovation_.setZero();
-  skipped_non_finite_ = 0;
+  skipped_non_finite_ = gated_ = gated_in_a_row_ = 0;
+  last_nis_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 void DoorEkf::directionFromMotion(const Eigen::Vector2d& z) {
@@ -178,6 +180,13 @@ bool DoorEkf::update(const Eigen::Vector2d& z) {
     ++skipped_non_finite_;
     return false;
   }
+  last_nis_ = y.dot(s_inv * y);
+  if (direction_found_ && last_nis_ > settings_.gate_nis) {
+    ++gated_;
+    ++gated_in_a_row_;
+    return false;
+  }
+  gated_in_a_row_ = 0;
   Eigen::Matrix<double, kStateSize, 2> k = pht * s_inv;
   if (!direction_found_) {  // the geometry waits for the direction (a consider filter)
     k.topRows<3>().setZero();

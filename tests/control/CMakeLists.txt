@@ -6,3 +6,6 @@ aimpc_add_test(control_whole_body_controller_test SOURCES whole_body_controller_
   LIBS aimpc::control aimpc::sim aimpc::config)
 aimpc_add_test(control_door_pd_frame_test SOURCES door_pd_frame_test.cpp
   LIBS aimpc::control aimpc::sim aimpc::config)
+aimpc_add_test(control_fallback_balancer_test SOURCES fallback_balancer_test.cpp
+  LIBS aimpc::control aimpc::sim)
+aimpc_add_test(control_safety_supervisor_test SOURCES safety_supervisor_test.cpp LIBS aimpc::control)

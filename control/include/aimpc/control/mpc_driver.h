@@ -53,6 +53,9 @@ class MpcDriver {
   bool realtime() const { return thread_ != nullptr; }
   const MpcUpdateInfo& lastUpdate() const { return last_; }
   MpcStatistics statistics() const;
+  // Updates done and failed so far (cheap: no percentiles; from the thread in real time).
+  long updates() const;
+  long failures() const;
 
  private:
   std::unique_ptr<mpc::Mpc> sync_;

@@ -22,11 +22,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 
+#include "aimpc/control/fallback_balancer.h"
 #include "aimpc/control/mode_machine.h"
 #include "aimpc/control/mpc_driver.h"
+#include "aimpc/control/safety_supervisor.h"
 #include "aimpc/control/sensor_readings.h"
 #include "aimpc/control/state_estimator.h"
 #include "aimpc/control/task_reference.h"
@@ -41,6 +44,9 @@
 
 namespace aimpc::control {
 
+// An MPC fault to inject (ControllerConfig::mpc_fault).
+enum class MpcFault { kNone, kStall, kFail };
+
 struct ControllerConfig {
   // The planning model (e.g. sim::buildRobotModel of models/planning/ballbot.xml); required.
   std::shared_ptr<const model::RobotModel> robot;
@@ -53,14 +59,24 @@ struct ControllerConfig {
   bool realtime = false;          // MPC in its own thread (else synchronous, bit-reproducible)
   double control_period = 0.001;  // [s] between update() calls; mpc_period is a multiple of it
   Eigen::Vector2d initial_ball_position = Eigen::Vector2d::Zero();  // [m] odometry origin
+  // The safety supervisor's limits and the fallback LQR's weights (safety_supervisor.h,
+  // fallback_balancer.h).
+  SafetySettings safety;
+  FallbackSettings fallback;
+  // Fault injection for tests and `aimpc bench faults` (never set on a robot): asked before
+  // every MPC update at time t [s]; kStall skips the update (the policy in force ages), kFail
+  // skips it and reports it as failed. Null = none.
+  std::function<MpcFault(double t)> mpc_fault;
 };
 
 enum class CommandStatus {
-  kOk,          // torques from the policy in force
+  kOk,          // torques from the policy in force (or the supervisor's fallback)
   kNoPolicy,    // no MPC solution yet: zero torques
   kBadReading,  // the readings were not finite: the last estimate was used
-  kNonFinite    // the policy gave a non-finite control: zero torques (the caller should stop)
+  kNonFinite,   // the policy gave a non-finite control: zero torques (the caller should stop)
+  kStopped      // the safety supervisor stopped: zero torques (the caller must stop)
 };
+
 const char* toString(CommandStatus status);
 
 struct Command {
@@ -68,6 +84,7 @@ struct Command {
   bool grasp = false;      // the gripper is to be closed (grasp at the task start)
   Mode mode = Mode::kBalance;
   CommandStatus status = CommandStatus::kNoPolicy;
+  SafetyAction safety = SafetyAction::kNone;  // the supervisor's action in force
 };
 
 // What the controller computed in the last tick, for logs and metrics (no allocation).
@@ -87,6 +104,8 @@ struct ControllerDiagnostics {
   double door_remaining = 0.0;                      // [s] the profile's remaining opening time
   double door_yaw = 0.0;     // [rad] the EKF's door yaw against the robot's prior
   bool mpc_updated = false;  // an MPC update ran in this tick
+  double policy_age = 0.0;   // [s] t minus the first node of the policy in force (NaN: none)
+  bool fallback = false;     // the fallback LQR computed this tick's torques
 };
 
 // The planning state of the task's initial pose (named dofs set, the rest 0, at rest). Throws
@@ -111,6 +130,7 @@ class WholeBodyController {
   const ControllerDiagnostics& diagnostics() const { return diag_; }
   const MpcUpdateInfo& lastMpcUpdate() const { return mpc_->lastUpdate(); }
   MpcStatistics mpcStatistics() const { return mpc_->statistics(); }
+  const SafetySupervisor& safety() const { return supervisor_; }
   Mode mode() const { return modes_.mode(); }
   const model::RobotModel& robot() const { return *robot_; }
   const ControllerConfig& config() const { return config_; }
@@ -134,6 +154,10 @@ class WholeBodyController {
   ocp::RobotDynamics* robot_dynamics_ = nullptr;
   std::shared_ptr<ocp::RobotEnvironmentDynamics> env_dynamics_;
   std::optional<interaction::MomentumObserver> offset_observer_;
+  std::optional<FallbackBalancer> fallback_;
+  bool fallback_engaged_ = false, fallback_failed_ = false;
+  bool mpc_failed_ = false, mpc_ok_ = false;  // the outcome of this tick's MPC update
+  long mpc_updates_seen_ = 0, mpc_failures_seen_ = 0;
   interaction::MomentumObserver force_observer_;
   model::RobotData kin_;
   ocp::Reference ref_;
@@ -141,6 +165,7 @@ class WholeBodyController {
   // [offset (nv), active, t, packed environment]: the parameters each MPC update uses
   Eigen::VectorXd params_, offset_, last_torque_;
   Eigen::MatrixXd jee_, jee_rot_;
+  SafetySupervisor supervisor_;
   Eigen::Vector3d lambda_ = Eigen::Vector3d::Zero();
   double span_ = 0.0;
   long tick_ = 0;

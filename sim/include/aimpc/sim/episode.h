@@ -46,7 +46,7 @@ struct RunOptions {
 
 struct RunSummary {
   bool fell = false;
-  std::string fault;  // "" or what ended the run early
+  std::string fault;         // "" or what ended the run early
   bool interrupted = false;  // ended by RunOptions::stop_requested (never a success)
   std::vector<std::string> sim_warnings;
   double max_tilt_deg = 0.0;                                       // after the settle phase
@@ -82,7 +82,20 @@ struct RunSummary {
   double grasp_force_mean = 0.0, grasp_force_max = 0.0;
   // The environment terms the controller handed to the MPC at the end of the run.
   model::EnvironmentParameters environment;
-  bool succeeded() const { return !fell && !frame_contact && fault.empty() && !interrupted; }
+  // The safety supervisor (control/safety_supervisor.h): its events, and whether it aborted
+  // the task (then the run is not a success) and why.
+  struct SafetyEvent {
+    double time = 0.0;  // [s]
+    std::string trigger, action;
+    double value = 0.0, limit = 0.0;
+  };
+  std::vector<SafetyEvent> safety_events;
+  long safety_events_seen = 0;  // including those the controller did not keep
+  bool safety_aborted = false;
+  std::string safety_reason;  // "" or "trigger (value > limit) at t = ... s: action"
+  bool succeeded() const {
+    return !fell && !frame_contact && fault.empty() && !interrupted && !safety_aborted;
+  }
 };
 
 // The controller's configuration for a scenario on a robot: the planning model of the robot

@@ -6,9 +6,11 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "aimpc/control/task_settings.h"
 #include "aimpc/sim/door_scene.h"
+#include "aimpc/sim/fault_injector.h"
 #include "aimpc/sim/sim_profile.h"
 
 namespace aimpc::sim {
@@ -36,6 +38,9 @@ struct Scenario : control::TaskSettings {
   // A payload rigidly held at the grasp point in the truth model only [kg] (unknown to the
   // controller): grasped with the gripper for a task that grasps, there from t = 0 otherwise.
   double payload_mass = 0.0;
+  // Faults the world injects (optional `faults:` list; fault_injector.h). The controller is not
+  // told.
+  std::vector<Fault> faults;
 };
 
 }  // namespace aimpc::sim

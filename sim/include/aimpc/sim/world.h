@@ -57,6 +57,12 @@ class World {
   // Applies the command for the next step (latency, grasp edge, disturbance). task_time [s]
   // decides the disturbance.
   void act(const control::Command& command, double task_time);
+  // Pushes [N, world] applied from the next act() on until changed: on the base body at its
+  // centre of mass (ignored without a base) and at the grasp point (with the disturbance).
+  void setPushes(const Eigen::Vector3d& base, const Eigen::Vector3d& gripper) {
+    base_push_ = base;
+    gripper_push_ = gripper;
+  }
   // Advances one timestep. Returns "" or the fault that ends the run (a MuJoCo warning).
   std::string step();
 
@@ -92,7 +98,8 @@ class World {
   control::SensorReadings readings_;
   Eigen::VectorXd x_truth_;
   std::vector<Eigen::VectorXd> queue_;  // actuation latency: front = applied now
-  int grasp_eq_ = -1, gripper_body_ = -1, grasp_site_ = -1, wrist_servo_ = -1;
+  int grasp_eq_ = -1, gripper_body_ = -1, grasp_site_ = -1, wrist_servo_ = -1, base_body_ = -1;
+  Eigen::Vector3d base_push_ = Eigen::Vector3d::Zero(), gripper_push_ = Eigen::Vector3d::Zero();
   bool door_ = false, grasped_ = false, payload_pending_ = false;
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
   std::string grasp_miss_;

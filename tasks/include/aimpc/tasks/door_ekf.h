@@ -65,6 +65,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <limits>
 
 namespace aimpc::tasks {
 
@@ -107,6 +108,9 @@ class DoorEkf {
     double hinge_random_walk = 1e-10;   // q_c [m^2/s], >= 0 (also the yaw's, [rad^2/s])
     double radius_random_walk = 1e-10;  // q_r [m^2/s], >= 0
     double angular_accel_psd = 0.01;    // q_a [rad^2/s^3], >= 0
+    // Innovation gate on the normalized innovation squared y^T S^-1 y (2 dof) once the opening
+    // direction is found: a larger one is not applied (counted in gated()); +inf = no gate.
+    double gate_nis = std::numeric_limits<double>::infinity();
   };
 
   // Throws std::invalid_argument naming the offending field (non-finite, zero opening direction,
@@ -160,6 +164,11 @@ class DoorEkf {
   // Innovation z - h(s) of the last applied update [m] (zero before the first).
   const Eigen::Vector2d& lastInnovation() const { return last_innovation_; }
   std::size_t skippedNonFinite() const { return skipped_non_finite_; }
+  // y^T S^-1 y of the last measurement (applied or gated; NaN before the first) and the
+  // measurements gated so far / in a row up to the last one.
+  double lastNis() const { return last_nis_; }
+  std::size_t gated() const { return gated_; }
+  std::size_t gatedInARow() const { return gated_in_a_row_; }
 
  private:
   Eigen::Vector2d leafDirection(double theta) const;  // u(theta + sigma psi)
@@ -179,7 +188,8 @@ class DoorEkf {
   State state_;
   Covariance covariance_;
   Eigen::Vector2d last_innovation_ = Eigen::Vector2d::Zero();
-  std::size_t skipped_non_finite_ = 0;
+  std::size_t skipped_non_finite_ = 0, gated_ = 0, gated_in_a_row_ = 0;
+  double last_nis_ = std::numeric_limits<double>::quiet_NaN();
   double yaw_offset_ = 0.0;
   std::array<Eigen::Vector2d, kMotionWindow> window_{};
   Eigen::Vector2d start_sum_ = Eigen::Vector2d::Zero(), window_sum_ = Eigen::Vector2d::Zero();

@@ -1,0 +1,109 @@
+// The safety supervisor and the fault injector in closed loop (CI's short subset of `aimpc bench
+// faults`): a 100 ms sensor fault is survived with the door opened; an MPC stall beyond the
+// policy-age limit hands the robot to the fallback LQR, aborts the task and does not fall; a task
+// beyond the robot (a 6 kg payload) is aborted before a fall, with the grasp force bounded; a
+// push on the base is recovered from.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "aimpc/config/controller_settings.h"
+#include "aimpc/config/mpc_settings.h"
+#include "aimpc/config/robot_spec.h"
+#include "aimpc/config/scenario.h"
+#include "aimpc/sim/episode.h"
+#include "aimpc/sim/recorder.h"
+
+namespace aimpc::sim {
+namespace {
+
+RunOptions options(const std::string& scenario, const std::string& controller,
+                   const std::string& profile = "sim") {
+  RunOptions o;
+  o.scenario = config::readScenario(config::loadYamlFile(config::scenarioPath(scenario)).root());
+  o.robot = config::loadRobotSpec(o.scenario.robot);
+  o.mpc =
+      config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
+  o.profile = simProfile(profile);
+  if (controller != "none") o.controller = config::loadController(controller, 0.001);
+  return o;
+}
+
+struct Outcome {
+  RunSummary summary;
+  std::string log;
+};
+
+Outcome run(const RunOptions& o) {
+  std::ostringstream log, timing;
+  Outcome out{runEpisode(o, log, timing), log.str()};
+  for (const auto& e : out.summary.safety_events)
+    std::cout << "  safety event t=" << e.time << " " << e.trigger << " -> " << e.action << " ("
+              << e.value << " / " << e.limit << ")\n";
+  return out;
+}
+
+Fault window(FaultKind kind, double start, double duration) {
+  Fault f;
+  f.kind = kind;
+  f.start = start;
+  f.duration = duration;
+  return f;
+}
+
+TEST(SafetyEpisode, ImuDropoutOfOneHundredMillisecondsIsSurvivedAndTheDoorOpens) {
+  RunOptions o = options("door_light", "mrac");
+  Fault f = window(FaultKind::kDropout, 2.0, 0.1);  // missing values mid-opening
+  f.channel = SensorChannel::kImu;
+  o.scenario.faults = {f};
+  const Outcome r = run(o);
+  ASSERT_TRUE(r.summary.succeeded()) << r.summary.fault << r.summary.safety_reason;
+  EXPECT_LT(std::abs(r.summary.door_final_error_true_deg), 1.0);
+  EXPECT_FALSE(r.summary.safety_aborted);
+}
+
+TEST(SafetyEpisode, MpcStallBeyondThePolicyAgeFallsBackAbortsAndDoesNotFall) {
+  RunOptions o = options("door_light", "mrac");
+  o.scenario.faults = {window(FaultKind::kMpcStall, 2.0, 0.5)};
+  o.scenario.duration = 5.0;
+  const Outcome r = run(o);
+  EXPECT_FALSE(r.summary.fell) << r.summary.fault;
+  EXPECT_TRUE(r.summary.safety_aborted);
+  EXPECT_FALSE(r.summary.succeeded()) << "an aborted run never reports success";
+  ASSERT_FALSE(r.summary.safety_events.empty());
+  EXPECT_EQ(r.summary.safety_events[0].trigger, "policy_age");
+  EXPECT_EQ(r.summary.safety_events[0].action, "fallback");
+  // the stall starts at task time 2.0 (t = 4.0 s); the policy is 0.1 s old about 0.1 s later
+  EXPECT_NEAR(r.summary.safety_events[0].time, o.scenario.settle_time + 2.1, 0.01);
+  EXPECT_NE(r.summary.safety_reason.find("policy_age"), std::string::npos);
+  EXPECT_EQ(r.summary.final_mode, "stop");
+  EXPECT_NE(r.log.find(",fallback,stop\n"), std::string::npos) << "the log shows the fallback";
+  EXPECT_LT(r.summary.max_tilt_deg, 20.0);
+}
+
+TEST(SafetyEpisode, PayloadBeyondTheRobotIsAbortedBeforeAFall) {
+  RunOptions o = options("lift", "mrac");
+  o.scenario.payload_mass = 6.0;
+  const Outcome r = run(o);
+  EXPECT_FALSE(r.summary.fell) << r.summary.fault;
+  EXPECT_TRUE(r.summary.safety_aborted);
+  EXPECT_FALSE(r.summary.succeeded());
+  EXPECT_EQ(r.summary.final_mode, "stop");
+}
+
+TEST(SafetyEpisode, PushOnTheBaseIsRecoveredFrom) {
+  RunOptions o = options("balance", "none");
+  Fault push = window(FaultKind::kPush, 1.0, 0.2);
+  push.target = PushTarget::kBase;
+  push.force = Eigen::Vector3d(60.0, 0.0, 0.0);  // 12 N s
+  o.scenario.faults = {push};
+  o.scenario.duration = 4.0;
+  const Outcome r = run(o);
+  ASSERT_TRUE(r.summary.succeeded()) << r.summary.fault << r.summary.safety_reason;
+  EXPECT_GT(r.summary.max_tilt_deg, 1.0) << "the push tilted the robot";
+}
+
+}  // namespace
+}  // namespace aimpc::sim
