@@ -44,6 +44,7 @@ find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # private to sim and apps (summary.json, bench JSON)
 find_package(Threads REQUIRED)
 
 # Source folders of the shipped data. Only tests may compile them in (tests/apps); the libraries

@@ -1,6 +1,6 @@
 #include "aimpc/sim/recorder.h"
 
-#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 namespace aimpc::sim {
 
@@ -80,58 +80,64 @@ void Recorder::flush() {
 }
 
 std::string summaryJson(const RunOptions& o, const RunSummary& r) {
-  std::string warnings = "[";
-  for (size_t i = 0; i < r.sim_warnings.size(); ++i)
-    warnings += (i ? ", \"" : "\"") + r.sim_warnings[i] + "\"";
-  warnings += "]";
-  std::string json = fmt::format(
-      "{{\n  \"scenario\": \"{}\",\n  \"robot\": \"{}\",\n  \"task\": \"{}\",\n  \"profile\": "
-      "\"{}\",\n  \"mode\": \"{}\",\n"
-      "  \"seed\": {},\n  \"success\": {},\n  \"fell\": {},\n  \"fault\": \"{}\",\n"
-      "  \"final_mode\": \"{}\",\n"
-      "  \"max_tilt_deg\": {:.4f},\n  \"sim_warnings\": {},\n"
-      "  \"mpc_solve_ms\": {{\"p50\": {:.4f}, \"p99\": {:.4f}, \"max\": {:.4f}}},\n"
-      "  \"mpc_updates\": {},\n  \"mpc_failures\": {},\n  \"mpc_restarts\": {},\n  \"overruns\": "
-      "{},\n"
-      "  \"sim_time_s\": {:.4f},\n  \"wall_time_s\": {:.4f},\n  \"real_time_factor\": {:.3f},\n"
-      "  \"settle_time_s\": {:.3f},\n  \"settle_max_tilt_deg\": {:.4f},\n"
-      "  \"settle_drift_m\": {:.5f},\n  \"drift_m\": {:.5f},\n  \"final_error_m\": {:.5f},\n  "
-      "\"overshoot_m\": {:.5f},\n"
-      "  \"ee_rmse_m\": {:.5f},\n  \"ee_max_error_m\": {:.5f},\n"
-      "  \"estimate_ball_error_m\": {:.6f},\n  \"estimate_ball_rate_error_m_s\": {:.6f},\n"
-      "  \"ee_force_estimate_n\": [{:.4f}, {:.4f}, {:.4f}],\n"
-      "  \"ee_force_applied_n\": [{:.4f}, {:.4f}, {:.4f}],\n"
-      "  \"controller\": \"{}\",\n  \"environment\": {{\"mass\": {:.4f}, \"damping\": {:.4f}, "
-      "\"stiffness\": {:.4f}, \"static_force\": {:.4f}, \"virtual_force\": [{:.4f}, {:.4f}, "
-      "{:.4f}]}}\n}}\n",
-      o.scenario.name, o.robot.name, control::toString(o.scenario.task), o.profile.name,
-      o.realtime ? "realtime" : "sync", o.seed, r.succeeded(), r.fell, r.fault, r.final_mode,
-      r.max_tilt_deg, warnings, r.solve_ms_p50, r.solve_ms_p99, r.solve_ms_max, r.mpc_updates,
-      r.mpc_failures, r.mpc_restarts, r.overruns, r.sim_time, r.wall_time, r.real_time_factor,
-      o.scenario.settle_time, r.settle_max_tilt_deg, r.settle_drift, r.drift, r.final_error,
-      r.overshoot, r.ee_rmse, r.ee_max_error, r.estimate_ball_error, r.estimate_ball_rate_error,
-      r.ee_force_estimate.x(), r.ee_force_estimate.y(), r.ee_force_estimate.z(),
-      r.ee_force_applied.x(), r.ee_force_applied.y(), r.ee_force_applied.z(),
-      o.controller ? o.controller->name() : "none", r.environment.mass, r.environment.damping,
-      r.environment.stiffness, r.environment.static_force, r.environment.virtual_force.x(),
-      r.environment.virtual_force.y(), r.environment.virtual_force.z());
-  // task-specific metrics, before the closing brace
-  std::string extra = fmt::format(",\n  \"grasp_force_n\": {{\"mean\": {:.4f}, \"max\": {:.4f}}}",
-                                  r.grasp_force_mean, r.grasp_force_max);
+  using Json = nlohmann::ordered_json;  // the keys in the order below
+  const auto vec3 = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
+  Json j;
+  j["scenario"] = o.scenario.name;
+  j["robot"] = o.robot.name;
+  j["task"] = control::toString(o.scenario.task);
+  j["profile"] = o.profile.name;
+  j["mode"] = o.realtime ? "realtime" : "sync";
+  j["seed"] = o.seed;
+  j["success"] = r.succeeded();
+  j["fell"] = r.fell;
+  j["interrupted"] = r.interrupted;
+  j["fault"] = r.fault;
+  j["final_mode"] = r.final_mode;
+  j["max_tilt_deg"] = r.max_tilt_deg;
+  j["sim_warnings"] = r.sim_warnings;
+  j["mpc_solve_ms"] = {{"p50", r.solve_ms_p50}, {"p99", r.solve_ms_p99}, {"max", r.solve_ms_max}};
+  j["mpc_updates"] = r.mpc_updates;
+  j["mpc_failures"] = r.mpc_failures;
+  j["mpc_restarts"] = r.mpc_restarts;
+  j["overruns"] = r.overruns;
+  j["sim_time_s"] = r.sim_time;
+  j["wall_time_s"] = r.wall_time;
+  j["real_time_factor"] = r.real_time_factor;
+  j["settle_time_s"] = o.scenario.settle_time;
+  j["settle_max_tilt_deg"] = r.settle_max_tilt_deg;
+  j["settle_drift_m"] = r.settle_drift;
+  j["drift_m"] = r.drift;
+  j["final_error_m"] = r.final_error;
+  j["overshoot_m"] = r.overshoot;
+  j["ee_rmse_m"] = r.ee_rmse;
+  j["ee_max_error_m"] = r.ee_max_error;
+  j["estimate_ball_error_m"] = r.estimate_ball_error;
+  j["estimate_ball_rate_error_m_s"] = r.estimate_ball_rate_error;
+  j["ee_force_estimate_n"] = vec3(r.ee_force_estimate);
+  j["ee_force_applied_n"] = vec3(r.ee_force_applied);
+  j["controller"] = o.controller ? o.controller->name() : "none";
+  const model::EnvironmentParameters& e = r.environment;
+  j["environment"] = {{"mass", e.mass},
+                      {"damping", e.damping},
+                      {"stiffness", e.stiffness},
+                      {"static_force", e.static_force},
+                      {"virtual_force", vec3(e.virtual_force)}};
+  // task-specific metrics
+  j["grasp_force_n"] = {{"mean", r.grasp_force_mean}, {"max", r.grasp_force_max}};
   if (o.scenario.task == TaskType::kDoor)
-    extra += fmt::format(
-        ",\n  \"door\": {{\"rmse_estimated_deg\": {:.4f}, \"rmse_true_deg\": {:.4f}, "
-        "\"final_error_estimated_deg\": {:.4f}, \"final_error_true_deg\": {:.4f}, "
-        "\"max_angle_deg\": {:.4f}, \"frame_contact\": {}, \"yaw_estimated_deg\": {:.4f}, "
-        "\"yaw_true_deg\": {:.4f}}}",
-        r.door_rmse_estimated_deg, r.door_rmse_true_deg, r.door_final_error_estimated_deg,
-        r.door_final_error_true_deg, r.door_max_angle_deg, r.frame_contact,
-        r.door_yaw_estimated_deg, o.scenario.door_overrides.yaw * 180.0 / M_PI);
+    j["door"] = {{"rmse_estimated_deg", r.door_rmse_estimated_deg},
+                 {"rmse_true_deg", r.door_rmse_true_deg},
+                 {"final_error_estimated_deg", r.door_final_error_estimated_deg},
+                 {"final_error_true_deg", r.door_final_error_true_deg},
+                 {"max_angle_deg", r.door_max_angle_deg},
+                 {"frame_contact", r.frame_contact},
+                 {"yaw_estimated_deg", r.door_yaw_estimated_deg},
+                 {"yaw_true_deg", o.scenario.door_overrides.yaw * 180.0 / M_PI}};
   if (o.scenario.task == TaskType::kLift)
-    extra += fmt::format(",\n  \"lift\": {{\"height_rmse_m\": {:.5f}, \"final_error_m\": {:.5f}}}",
-                         r.lift_rmse, r.lift_final_error);
-  json.insert(json.size() - 3, extra);  // before "\n}\n"
-  return json;
+    j["lift"] = {{"height_rmse_m", r.lift_rmse}, {"final_error_m", r.lift_final_error}};
+  // non-finite numbers become null; text that is not UTF-8 is replaced, never thrown on
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace aimpc::sim

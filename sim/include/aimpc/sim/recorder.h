@@ -35,6 +35,8 @@ class Recorder {
   const char* last_status_ = "none";
 };
 
+// summary.json (docs/log-format.md): one JSON object, indented by 2, every string escaped,
+// non-finite numbers as null.
 std::string summaryJson(const RunOptions& options, const RunSummary& summary);
 
 }  // namespace aimpc::sim
