@@ -1,6 +1,7 @@
 #include "bench_paper.h"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -9,16 +10,19 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
 #include "aimpc/sim/statistics.h"
+#include "output.h"
 #include "paper_targets.h"
 #include "run_command.h"
+#include "stop_signal.h"
 
 extern char** environ;
 
@@ -26,6 +30,7 @@ namespace aimpc::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
 struct Job {
@@ -36,10 +41,18 @@ struct Job {
   sim::RunOptions run;
   std::string effective;
   sim::RunSummary summary;
-  int code = -1;
+  int code = -1;  // -1: not run (stopped before it started)
   std::string error;
   double wall = 0.0;  // [s]
 };
+
+// Every occurrence of `from` in `text` replaced by `to`.
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); !from.empty() && at != std::string::npos;
+       at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
 
 std::string upper(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::toupper(c); });
@@ -57,8 +70,14 @@ const std::map<std::string, PaperRow>& paperTable() {
   return t;
 }
 
+bool ran(const Job& j) {
+  return j.code >= 0;
+}
+
 std::string failure(const Job& j) {
+  if (!ran(j)) return "NOT RUN";
   if (j.code == 2) return "ERROR";
+  if (j.summary.interrupted) return "STOPPED";
   if (j.summary.frame_contact) return "FRAME";
   if (j.summary.fell) return "FELL";
   return j.summary.succeeded() ? "" : "FAULT";
@@ -85,6 +104,7 @@ std::string taskSection(const std::string& scenario) {
   return config::loadYamlFile(config::scenarioPath(scenario)).root().string("task");
 }
 
+// folder: the run's folder relative to the bench's output folder.
 Job job(const std::string& variant, const std::string& scenario, const std::string& controller,
         const std::string& profile, unsigned seed, const fs::path& folder) {
   Job j;
@@ -115,7 +135,7 @@ std::vector<Job> makeJobs(const BenchPaperOptions& o) {
             // the first seed's run keeps the plain name (the figures read it)
             const std::string name =
                 s + "_" + c + "_" + p + (i == 0 ? "" : fmt::format("_seed{}", seed));
-            const fs::path dir = v == "ours" ? fs::path(o.out) : fs::path(o.out) / "paperlike";
+            const fs::path dir = v == "ours" ? fs::path() : fs::path("paperlike");
             Job j = job(v, s, c, p, seed, dir / name);
             if (v == "paper_like")
               j.command.sets.push_back(
@@ -134,7 +154,7 @@ std::vector<Job> makeJobs(const BenchPaperOptions& o) {
           for (const std::string& g : guides) {
             const std::string name = fmt::format("{}_{}_{}_w{}{}", s, c, p, weightText(w),
                                                  g == "n/a" ? "" : "_guide" + g);
-            Job j = job("ablation", s, c, p, o.seed, fs::path(o.out) / "ablation" / name);
+            Job j = job("ablation", s, c, p, o.seed, fs::path("ablation") / name);
             j.weight = w;
             j.guide = g;
             j.command.sets.push_back(fmt::format("{}.position_weight={}", section, w));
@@ -147,7 +167,9 @@ std::vector<Job> makeJobs(const BenchPaperOptions& o) {
   return jobs;
 }
 
-void runAll(std::vector<Job>& jobs, int requested, const fs::path& base) {
+// Every job into base/<its folder> (messages name shown/<its folder>); after a stop signal no
+// job starts and the running ones end at their next tick.
+void runAll(std::vector<Job>& jobs, int requested, const fs::path& base, const fs::path& shown) {
   const int workers = std::max(
       1, std::min<int>(
              requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency()),
@@ -159,10 +181,12 @@ void runAll(std::vector<Job>& jobs, int requested, const fs::path& base) {
   size_t done = 0;
   const auto start = Clock::now();
   const auto work = [&]() {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
+    for (size_t i = next++; i < jobs.size() && !stopRequested(); i = next++) {
       Job& j = jobs[i];
       const auto t0 = Clock::now();
-      j.code = runToFolder(j.run, j.effective, j.command.out, j.summary, j.error);
+      j.run.stop_requested = &stopRequested();
+      j.code = runToFolder(j.run, j.effective, (base / j.command.out).string(), j.summary, j.error,
+                           (shown / j.command.out).string());
       j.wall = std::chrono::duration<double>(Clock::now() - t0).count();
       const std::lock_guard<std::mutex> lock(print);
       ++done;
@@ -175,8 +199,11 @@ void runAll(std::vector<Job>& jobs, int requested, const fs::path& base) {
                     : fmt::format("height RMSE {:.1f} mm, final {:.1f} mm", 1e3 * s.lift_rmse,
                                   1e3 * s.lift_final_error);
       fmt::print("[{:3}/{}] {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done, jobs.size(),
-                 fs::relative(j.command.out, base).string(),
-                 j.code == 0 ? "success" : (j.code == 2 ? "ERROR" : "FAILED"), metric, j.wall, left,
+                 j.command.out,
+                 j.code == 0   ? "success"
+                 : j.code == 2 ? "ERROR"
+                               : (s.interrupted ? "STOPPED" : "FAILED"),
+                 metric, j.wall, left,
                  j.code == 2 ? " - " + j.error : (s.fault.empty() ? "" : " - " + s.fault));
       std::fflush(stdout);
     }
@@ -295,7 +322,7 @@ std::string ablationTable(const std::vector<Job>& jobs) {
   std::map<std::string, std::map<double, const Job*>> rows;
   std::vector<std::string> order;
   for (const Job& j : jobs) {
-    if (j.variant != "ablation") continue;
+    if (j.variant != "ablation" || !ran(j)) continue;
     const std::string row = fmt::format("| {} | {} | {} | {} |", j.command.scenario,
                                         j.command.profile, j.guide, j.command.controller);
     if (!rows.count(row)) order.push_back(row);
@@ -318,45 +345,88 @@ std::string ablationTable(const std::vector<Job>& jobs) {
   return t;
 }
 
-std::string runJson(const Job& j) {
+Json runJson(const Job& j) {
   const sim::RunSummary& s = j.summary;
-  return fmt::format(
-      "{{\"variant\": \"{}\", \"scenario\": \"{}\", \"controller\": \"{}\", \"profile\": \"{}\", "
-      "\"seed\": {}, \"position_weight\": {}, \"guide\": \"{}\", \"folder\": \"{}\", "
-      "\"exit_code\": {}, \"failure\": \"{}\", \"max_tilt_deg\": {:.3f}, "
-      "\"door_rmse_estimated_deg\": {:.4f}, \"door_rmse_true_deg\": {:.4f}, "
-      "\"door_final_error_estimated_deg\": {:.4f}, \"door_final_error_true_deg\": {:.4f}, "
-      "\"door_max_angle_deg\": {:.3f}, \"lift_rmse_m\": {:.5f}, \"lift_final_error_m\": {:.5f}, "
-      "\"grasp_force_mean_n\": {:.3f}, \"mpc_p50_ms\": {:.4f}, \"mpc_p99_ms\": {:.4f}, "
-      "\"mpc_max_ms\": {:.4f}, \"mpc_updates\": {}, \"mpc_overruns\": {}, \"wall_s\": {:.2f}}}",
-      j.variant, j.command.scenario, j.command.controller, j.command.profile, j.command.seed,
-      j.variant == "ablation" ? j.weight : j.run.scenario.ee_position_weight,
-      j.variant == "ablation" ? j.guide : "on", fs::path(j.command.out).filename().string(), j.code,
-      failure(j), s.max_tilt_deg, s.door_rmse_estimated_deg, s.door_rmse_true_deg,
-      s.door_final_error_estimated_deg, s.door_final_error_true_deg, s.door_max_angle_deg,
-      s.lift_rmse, s.lift_final_error, s.grasp_force_mean, s.solve_ms_p50, s.solve_ms_p99,
-      s.solve_ms_max, s.mpc_updates, s.overruns, j.wall);
+  Json r;
+  r["variant"] = j.variant;
+  r["scenario"] = j.command.scenario;
+  r["controller"] = j.command.controller;
+  r["profile"] = j.command.profile;
+  r["seed"] = j.command.seed;
+  r["position_weight"] = j.variant == "ablation" ? j.weight : j.run.scenario.ee_position_weight;
+  r["guide"] = j.variant == "ablation" ? j.guide : "on";
+  r["folder"] = fs::path(j.command.out).filename().string();
+  r["exit_code"] = j.code;
+  r["failure"] = failure(j);
+  r["max_tilt_deg"] = s.max_tilt_deg;
+  r["door_rmse_estimated_deg"] = s.door_rmse_estimated_deg;
+  r["door_rmse_true_deg"] = s.door_rmse_true_deg;
+  r["door_final_error_estimated_deg"] = s.door_final_error_estimated_deg;
+  r["door_final_error_true_deg"] = s.door_final_error_true_deg;
+  r["door_max_angle_deg"] = s.door_max_angle_deg;
+  r["lift_rmse_m"] = s.lift_rmse;
+  r["lift_final_error_m"] = s.lift_final_error;
+  r["grasp_force_mean_n"] = s.grasp_force_mean;
+  r["mpc_p50_ms"] = s.solve_ms_p50;
+  r["mpc_p99_ms"] = s.solve_ms_p99;
+  r["mpc_max_ms"] = s.solve_ms_max;
+  r["mpc_updates"] = s.mpc_updates;
+  r["mpc_overruns"] = s.overruns;
+  r["wall_s"] = j.wall;
+  return r;
 }
 
-// scripts/NAME.py DIR through Debian's python3 (python3-matplotlib), without a shell.
-void plot(const std::string& name, const std::string& dir) {
+std::string dump(const Json& j) {
+  return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+// Waits for the child; after a stop signal it is asked to end (SIGTERM), then made to (SIGKILL
+// after 5 s). Returns its wait status (-1 when it could not be waited for).
+int waitForChild(pid_t pid) {
+  int status = -1;
+  std::optional<Clock::time_point> terminated;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) return status;
+    if (r < 0 && errno != EINTR) return -1;
+    if (stopRequested() && !terminated) {
+      kill(pid, SIGTERM);
+      terminated = Clock::now();
+    }
+    if (terminated && Clock::now() - *terminated > std::chrono::seconds(5)) {
+      kill(pid, SIGKILL);
+      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      return status;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+// scripts/NAME.py DIR through Debian's python3 (python3-matplotlib), without a shell; messages
+// name `shown` for DIR. A stop signal ends it.
+void plot(const std::string& name, const std::string& dir, const std::string& shown) {
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string script = config::scriptsDirectory() + "/" + name + ".py";
   std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
                           const_cast<char*>(dir.c_str()), nullptr};
   pid_t pid;
   int status = -1;
-  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) != 0 ||
-      waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) == 0)
+    status = waitForChild(pid);
+  if (stopRequested())
+    fmt::print(stderr, "aimpc bench paper: stopped; the figures of {} were not made\n", shown);
+  else if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     fmt::print(stderr,
                "aimpc bench paper: the figures of {} were not made ({} {} failed); the tables "
                "and runs are written\n",
-               dir, python, script);
+               shown, python, script);
 }
 
 }  // namespace
 
 int benchPaper(const BenchPaperOptions& o) {
+  installStopHandlers();
   if (o.seeds < 1) {
     fmt::print(stderr, "aimpc bench paper: --seeds must be >= 1, got {}\n", o.seeds);
     return 2;
@@ -370,19 +440,25 @@ int benchPaper(const BenchPaperOptions& o) {
     fmt::print(stderr, "aimpc bench paper: {}\n", e.what());
     return 2;
   }
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec) {
-    fmt::print(stderr, "aimpc bench paper: cannot create '{}': {}\n", o.out, ec.message());
+  if (stopRequested()) return stopExitCode();  // before anything was written
+  std::optional<OutputFolder> folder;
+  try {
+    folder.emplace(o.out, o.overwrite);
+  } catch (const SetupError& e) {
+    fmt::print(stderr, "aimpc bench paper: {}\n", e.what());
     return 2;
   }
-  fmt::print("aimpc bench paper: into {}\n", o.out);
-  runAll(jobs, o.jobs, o.out);
+  const fs::path& base = folder->staging();
+  const std::string shown = folder->path().string();
+  fmt::print("aimpc bench paper: into {}\n", shown);
+  runAll(jobs, o.jobs, base, folder->path());
+  const size_t not_run =
+      std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return !ran(j); });
 
   Index find;
   Cells cells;
   for (const Job& j : jobs) {
-    if (j.variant == "ablation") continue;
+    if (j.variant == "ablation" || !ran(j)) continue;
     const std::string k =
         cellKey(j.variant, j.command.scenario, j.command.controller, j.command.profile);
     find.cells[k].push_back(&j);
@@ -396,7 +472,12 @@ int benchPaper(const BenchPaperOptions& o) {
       "angle; the paper's hardware numbers beside. Lift: grasp-point height error [mm], RMSE / "
       "final. FELL, FRAME (door-frame contact) and FAULT mark a failed run. With several seeds "
       "a cell gives the medians over the seeds and the worst RMSE; `sim` has no noise and runs "
-      "once. The targets are judged on the worst seed.\n\n## Ours (the shipped scenarios)\n{}",
+      "once. The targets are judged on the worst seed.\n{}\n## Ours (the shipped scenarios)\n{}",
+      stopRequested()
+          ? fmt::format("\n**Stopped by a signal**: STOPPED marks a run cut short; {} of {} runs "
+                        "did not start and are left out.\n",
+                        not_run, jobs.size())
+          : "",
       resultsTable(find, o, "ours"));
   if (o.paper_like)
     table += fmt::format(
@@ -407,7 +488,7 @@ int benchPaper(const BenchPaperOptions& o) {
       "slower than the MPC period (`overruns`), measured inside the runs.\n\n| run | updates | "
       "p50 | p99 | max | overruns |\n|---|---|---|---|---|---|\n";
   for (const Job& j : jobs)
-    if (j.variant != "ablation")
+    if (j.variant != "ablation" && ran(j))
       table += fmt::format("| {}{} | {} | {:.2f} | {:.2f} | {:.2f} | {} |\n",
                            j.variant == "ours" ? "" : "paperlike/",
                            fs::path(j.command.out).filename().string(), j.summary.mpc_updates,
@@ -420,27 +501,56 @@ int benchPaper(const BenchPaperOptions& o) {
     table += fmt::format("| {} | {} | {} |\n", t.name, t.pass ? "yes" : "**no**", t.detail);
   }
   if (o.ablation) table += ablationTable(jobs);
-  std::ofstream(fs::path(o.out) / "table.md") << table;
 
-  std::string json = "{\n  \"runs\": [\n", ablation = "[\n";
-  for (const Job& j : jobs) {
-    std::string& to = j.variant == "ablation" ? ablation : json;
-    to += (to.back() == '\n' ? "    " : ",\n    ") + runJson(j);
-  }
-  json += "\n  ],\n  \"targets\": [\n";
-  for (size_t i = 0; i < targets.size(); ++i)
-    json += fmt::format("    {{\"target\": \"{}\", \"met\": {}, \"detail\": \"{}\"}}{}\n",
-                        targets[i].name, targets[i].pass, targets[i].detail,
-                        i + 1 < targets.size() ? "," : "");
-  json += fmt::format("  ],\n  \"all_targets_met\": {}\n}}\n", all_pass);
-  std::ofstream(fs::path(o.out) / "summary.json") << json;
-  if (o.ablation) std::ofstream(fs::path(o.out) / "ablation.json") << ablation << "\n]\n";
+  Json summary, ablation = Json::array();
+  summary["runs"] = Json::array();
+  for (const Job& j : jobs)
+    if (ran(j)) (j.variant == "ablation" ? ablation : summary["runs"]).push_back(runJson(j));
+  summary["targets"] = Json::array();
+  for (const Target& t : targets)
+    summary["targets"].push_back({{"target", t.name}, {"met", t.pass}, {"detail", t.detail}});
+  summary["all_targets_met"] = all_pass;
+  summary["interrupted"] = stopRequested().load();
+  summary["runs_not_started"] = not_run;
+
+  std::string error;  // the files that could not be written
+  const auto write = [&](const std::string& name, const std::string& text) {
+    try {
+      writeTextFile(base / name, text);
+    } catch (const WriteError& e) {
+      error += (error.empty() ? "" : "; ") + std::string(e.what());
+    }
+  };
+  write("table.md", table);
+  write("summary.json", dump(summary));
+  if (o.ablation) write("ablation.json", dump(ablation));
+  for (const Job& j : jobs)  // a run whose files were not all written
+    if (j.code == 1 && !j.error.empty()) error += (error.empty() ? "" : "; ") + j.error;
 
   fmt::print("\n{}", table);
+  std::fflush(stdout);
+  const auto figures = [&](const std::string& name, const std::string& sub) {
+    if (stopRequested()) return;
+    const auto in = [&](const fs::path& dir) { return (sub.empty() ? dir : dir / sub).string(); };
+    plot(name, in(base), in(folder->path()));
+  };
   if (o.plots) {
-    plot("plot_paper", o.out);
-    if (o.paper_like) plot("plot_paper", (fs::path(o.out) / "paperlike").string());
-    if (o.ablation) plot("plot_ablation", o.out);
+    figures("plot_paper", "");
+    if (o.paper_like) figures("plot_paper", "paperlike");
+    if (o.ablation) figures("plot_ablation", "");
+  }
+  try {
+    folder->commit();
+  } catch (const WriteError& e) {
+    error += (error.empty() ? "" : "; ") + std::string(e.what());
+  }
+  if (!error.empty()) {
+    fmt::print(stderr, "aimpc bench paper: {}\n", replace(error, base.string(), shown));
+    return 1;
+  }
+  if (stopRequested()) {
+    fmt::print(stderr, "aimpc bench paper: stopped by a signal; what ran is in {}\n", shown);
+    return stopExitCode();
   }
   return all_pass ? 0 : 1;
 }

@@ -17,7 +17,13 @@
 // the worst seed), DIR/ablation.json, and the figures DIR/fig3..fig6*.png,
 // DIR/paperlike/fig*.png (scripts/plot_paper.py) and DIR/fig_ablation.png
 // (scripts/plot_ablation.py), through python3-matplotlib, run without a shell.
-// Exit code: 0 every target met, 1 a run failed or a target was missed, 2 bad input.
+// DIR is written as `aimpc run` writes its folder (output.h): into a staging folder beside it,
+// renamed to DIR at the end; the lock DIR.lock keeps a second writer out; an existing DIR is
+// replaced only with `overwrite`. SIGINT / SIGTERM stop it: the running runs end at their next
+// tick (their summaries say "interrupted"), no run starts, a running plot script is ended; the
+// tables and DIR/summary.json ("interrupted": true, "runs_not_started") of what ran are written.
+// Exit code: 0 every target met, 1 a run failed, a target was missed or a file was not written,
+// 2 bad input or setup (nothing written), 130 / 143 stopped by SIGINT / SIGTERM.
 #pragma once
 
 #include <string>
@@ -26,8 +32,9 @@
 namespace aimpc::apps {
 
 struct BenchPaperOptions {
-  std::string out = "results/paper";
-  int jobs = 0;  // 0 = one per hardware thread
+  std::string out = "results/paper";  // must not exist, or be empty, unless overwrite
+  bool overwrite = false;             // replace an existing `out` when the new one is complete
+  int jobs = 0;                       // 0 = one per hardware thread
   std::vector<std::string> profiles{"sim", "hardware"};
   std::vector<std::string> scenarios{"door_light", "door_heavy", "lift"};
   std::vector<std::string> controllers{"pd", "miac", "mrac"};

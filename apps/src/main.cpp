@@ -1,18 +1,36 @@
 // aimpc: adaptive interaction MPC for mobile manipulators. Command-line entry point.
 //   aimpc bench dynamics [--states N] [--repeats N] [--seed N] [--model FILE]
 //   aimpc run --scenario NAME|FILE [--profile sim|hardware] [--mode sync|realtime] [--seed N]
-//             [--duration S] [--mpc-config FILE] --out DIR
+//             [--duration S] [--mpc-config FILE] [--scene-file FILE] --out DIR [--overwrite]
 //   aimpc bench mpc [--problem ballbot-manipulator|ballbot-environment|ballbot-base] ...
-// Exit codes: 0 success, 1 task failure, 2 bad input.
+//   aimpc bench paper [--out DIR] [--overwrite] ...
+// Exit codes: 0 success, 1 task failure or a file not written, 2 bad input or setup (nothing
+// written), 130 / 143 stopped by SIGINT / SIGTERM (the output so far kept, marked interrupted).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "bench_dynamics.h"
 #include "bench_mpc.h"
 #include "bench_paper.h"
 #include "run_command.h"
+
+namespace {
+
+// A number that is finite ("nan", "inf" refused, with the flag's name from CLI11).
+const CLI::Validator kFinite(
+    [](std::string& input) -> std::string {
+      double value = 0.0;
+      if (!CLI::detail::lexical_cast(input, value) || !std::isfinite(value))
+        return "must be a finite number, got '" + input + "'";
+      return "";
+    },
+    "FINITE", "Finite");
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"aimpc: adaptive interaction MPC for mobile manipulators"};
@@ -50,6 +68,8 @@ int main(int argc, char** argv) {
   auto* bench_paper = bench->add_subcommand(
       "paper", "The paper's door and lift experiments: table, summary and figures");
   bench_paper->add_option("--out", paper.out, "output folder (default results/paper)");
+  bench_paper->add_flag("--overwrite", paper.overwrite,
+                        "replace an existing output folder (once the new one is complete)");
   bench_paper->add_option("--jobs", paper.jobs, "runs at a time (0 = one per hardware thread)")
       ->check(CLI::Range(0, 256));
   bench_paper->add_option("--profiles", paper.profiles, "profiles to run (default sim hardware)")
@@ -78,6 +98,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sync", "realtime"}));
   run_cmd->add_option("--seed", run.seed, "random seed of the sensor noise");
   run_cmd->add_option("--duration", run.duration, "simulated time [s], overrides the scenario")
+      ->check(kFinite)
       ->check(CLI::Range(1e-3, 3600.0));
   run_cmd->add_option("--mpc-config", run.mpc_config, "MPC settings (default config/mpc.yaml)");
   run_cmd->add_option("--controller", run.controller,
@@ -85,7 +106,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--robot", run.robot,
                       "robot description: NAME (models/robots/NAME.yaml) or FILE; default: the "
                       "scenario's robot");
-  run_cmd->add_option("--out", run.out, "output folder")->required();
+  run_cmd
+      ->add_option("--scene-file", run.scene_file,
+                   "truth scene MJCF, any file (overrides the scenario's scene:)")
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out, "output folder (made when the run ends; must not exist)")
+      ->required();
+  run_cmd->add_flag("--overwrite", run.overwrite,
+                    "replace an existing output folder (once the new one is complete)");
   run_cmd->add_option("--set", run.sets,
                       "scenario key over the file, KEY.PATH=VALUE (repeatable), e.g. "
                       "door.position_weight=1e3");

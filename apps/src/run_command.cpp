@@ -2,7 +2,8 @@
 
 #include <fmt/format.h>
 #include <filesystem>
-#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "aimpc/config/controller_settings.h"
@@ -12,9 +13,14 @@
 #include "aimpc/sim/episode.h"
 #include "aimpc/sim/mujoco_handle.h"
 #include "aimpc/sim/recorder.h"
+#include "aimpc/sim/world.h"
+#include "output.h"
+#include "stop_signal.h"
 
 namespace aimpc::apps {
 namespace {
+
+namespace fs = std::filesystem;
 
 std::string indent(const std::string& yaml) {
   std::istringstream in(yaml);
@@ -22,6 +28,57 @@ std::string indent(const std::string& yaml) {
   while (std::getline(in, line))
     out += "  " + line + "\n";
   return out;
+}
+
+// A double-quoted YAML scalar (JSON's string syntax, which YAML reads alike).
+std::string yamlQuoted(const std::string& s) {
+  return nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// Every occurrence of `from` in `text` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  if (from.empty() || from == to) return text;
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+// The truth world of `run` as sim::runEpisode builds it, made once and thrown away: the scene
+// (the scenario's `scene:`, --scene-file or the robot's truth model) first without the door
+// overrides, then with them, so that each error names its source.
+void checkWorld(const sim::RunOptions& run, const std::string& scenario_file) {
+  control::ControllerConfig config;
+  try {
+    config = sim::controllerConfig(run.scenario, run.robot, run.mpc, nullptr, false);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: planning model: {}", run.robot.file, e.what()));
+  }
+  sim::RobotSpec robot = run.robot;
+  sim::Scenario scenario = run.scenario;
+  std::string source;
+  if (!run.truth_model.empty()) {
+    robot.truth_model = run.truth_model;
+    scenario.scene.clear();
+    source = fmt::format("--scene-file '{}'", run.truth_model);
+  } else if (!scenario.scene.empty()) {
+    source = scenario_file + ": scene";
+  } else {
+    source = run.robot.file + ": truth_model";
+  }
+  const Eigen::VectorXd x0 = control::initialState(*config.robot, config.task);
+  sim::Scenario plain = scenario;
+  plain.door_overrides = sim::DoorSceneParameters{};
+  try {
+    const sim::World world(plain, run.profile, robot, *config.robot, x0, run.seed);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: {}", source, e.what()));
+  }
+  if (scenario.task != sim::TaskType::kDoor) return;
+  try {
+    const sim::World world(scenario, run.profile, robot, *config.robot, x0, run.seed);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: door.scene: {}", scenario_file, e.what()));
+  }
 }
 
 }  // namespace
@@ -42,6 +99,13 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
   run.realtime = o.mode == "realtime";
   run.seed = o.seed;
   if (o.duration > 0) run.scenario.duration = o.duration;
+  run.truth_model.clear();
+  if (!o.scene_file.empty()) {
+    std::error_code ec;
+    if (!fs::is_regular_file(o.scene_file, ec))
+      throw std::invalid_argument(fmt::format("--scene-file '{}': no such file", o.scene_file));
+    run.truth_model = fs::absolute(o.scene_file).lexically_normal().string();
+  }
   std::string controller_yaml;
   run.controller.reset();
   if (o.controller != "none") {
@@ -49,41 +113,66 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
     run.controller = config::readController(cdoc.root(), 0.001);
     controller_yaml = "controller:\n" + indent(config::effectiveYaml(cdoc));
   }
+  checkWorld(run, scenario_file);
   effective = fmt::format(
       "# aimpc run: the configuration this run used, defaults applied\n"
-      "run:\n  scenario_file: \"{}\"\n  robot_file: \"{}\"\n  mpc_file: \"{}\"\n  profile: "
-      "\"{}\"\n  mode: \"{}\"\n"
+      "run:\n  scenario_file: {}\n  robot_file: {}\n  mpc_file: {}\n{}  profile: {}\n  mode: {}\n"
       "  seed: {}\n  duration: {}\nscenario:\n{}mpc:\n{}{}",
-      scenario_file, run.robot.file, mpc_file, o.profile, o.mode, o.seed, run.scenario.duration,
+      yamlQuoted(scenario_file), yamlQuoted(run.robot.file), yamlQuoted(mpc_file),
+      run.truth_model.empty() ? "" : "  scene_file: " + yamlQuoted(run.truth_model) + "\n",
+      yamlQuoted(o.profile), yamlQuoted(o.mode), o.seed, run.scenario.duration,
       indent(config::effectiveYaml(sdoc)), indent(config::effectiveYaml(mdoc)), controller_yaml);
 }
 
-int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& out,
-                sim::RunSummary& summary, std::string& error) {
+int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& dir,
+                sim::RunSummary& summary, std::string& error, const std::string& shown_dir) {
+  const auto shown = [&](const std::string& message) {
+    return shown_dir.empty() ? message : replaced(message, dir, shown_dir);
+  };
+  const fs::path folder(dir);
   std::error_code ec;
-  std::filesystem::create_directories(out, ec);
+  fs::create_directories(folder, ec);
   if (ec) {
-    error = fmt::format("cannot create output folder '{}': {}", out, ec.message());
+    error = shown(fmt::format("cannot create output folder '{}': {}", dir, ec.message()));
     return 2;
   }
-  const std::filesystem::path dir(out);
-  std::ofstream(dir / "effective_config.yaml") << effective;
-  std::ofstream log(dir / "log.csv"), timing(dir / "timing.csv");
-  if (!log || !timing) {
-    error = fmt::format("cannot write into '{}'", out);
+  std::optional<FileWriter> log, timing;
+  try {
+    writeTextFile(folder / "effective_config.yaml", effective);
+    log.emplace(folder / "log.csv");
+    timing.emplace(folder / "timing.csv");
+  } catch (const WriteError& e) {
+    error = shown(e.what());
     return 2;
   }
   try {
-    summary = sim::runEpisode(run, log, timing);
+    summary = sim::runEpisode(run, log->stream(), timing->stream());
   } catch (const std::exception& e) {
     error = e.what();
     return 2;
   }
-  std::ofstream(dir / "summary.json") << sim::summaryJson(run, summary);
+  const auto add = [&](const std::string& message) {
+    error += (error.empty() ? "" : "; ") + shown(message);
+  };
+  for (FileWriter* file : {&*log, &*timing})
+    try {
+      file->close();
+    } catch (const WriteError& e) {
+      add(e.what());
+    }
+  // the summary says that the log is not complete
+  if (!error.empty()) summary.fault += (summary.fault.empty() ? "" : "; ") + error;
+  try {
+    writeTextFile(folder / "summary.json", sim::summaryJson(run, summary));
+  } catch (const WriteError& e) {
+    add(e.what());
+  }
+  if (!error.empty()) return 1;
   return summary.succeeded() ? 0 : 1;
 }
 
 int runCommand(const RunCommandOptions& o) {
+  installStopHandlers();
   sim::RunOptions run;
   std::string effective, error;
   try {
@@ -92,16 +181,40 @@ int runCommand(const RunCommandOptions& o) {
     fmt::print(stderr, "aimpc run: {}\n", e.what());
     return 2;
   }
+  if (stopRequested()) return stopExitCode();  // before anything was written
+  run.stop_requested = &stopRequested();
+  std::optional<OutputFolder> folder;
+  try {
+    folder.emplace(o.out, o.overwrite);
+  } catch (const SetupError& e) {
+    fmt::print(stderr, "aimpc run: {}\n", e.what());
+    return 2;
+  }
   sim::RunSummary summary;
-  const int code = runToFolder(run, effective, o.out, summary, error);
-  if (code == 2) {
+  int code = runToFolder(run, effective, folder->staging().string(), summary, error,
+                         folder->path().string());
+  if (code == 2) {  // nothing ran: the staging folder goes with `folder`
     fmt::print(stderr, "aimpc run: {}\n", error);
     return 2;
   }
+  try {
+    folder->commit();
+  } catch (const WriteError& e) {
+    error += (error.empty() ? "" : "; ") + std::string(e.what());
+  }
   fmt::print("{}: {} (max tilt {:.2f} deg, MPC p50 {:.3f} ms, real-time factor {:.2f}){}\n",
-             run.scenario.name, summary.succeeded() ? "success" : "FAILED", summary.max_tilt_deg,
-             summary.solve_ms_p50, summary.real_time_factor,
+             run.scenario.name,
+             summary.succeeded() && error.empty()
+                 ? "success"
+                 : (summary.interrupted ? "INTERRUPTED" : "FAILED"),
+             summary.max_tilt_deg, summary.solve_ms_p50, summary.real_time_factor,
              summary.fault.empty() ? "" : " - " + summary.fault);
+  std::fflush(stdout);
+  if (!error.empty()) {
+    fmt::print(stderr, "aimpc run: {}\n", error);
+    return 1;
+  }
+  if (summary.interrupted && stopSignal() != 0) return stopExitCode();
   return code;
 }
 

@@ -1,6 +1,10 @@
 // `aimpc run`: one closed-loop scenario in MuJoCo (sim/episode.h). Writes
-// DIR/effective_config.yaml, DIR/log.csv, DIR/timing.csv and DIR/summary.json.
-// Returns the exit code: 0 success, 1 task failure (fall, fault), 2 bad input.
+// DIR/effective_config.yaml, DIR/log.csv, DIR/timing.csv and DIR/summary.json, atomically: into
+// a staging folder beside DIR that is renamed to DIR at the end (output.h), also when the run
+// failed or was stopped by SIGINT/SIGTERM (stop_signal.h; the summary then has
+// "interrupted": true). Every write is checked.
+// Returns the exit code: 0 success; 1 task failure (fall, fault) or a file that could not be
+// written; 2 bad input or setup (nothing written: no DIR); 130 / 143 stopped by SIGINT / SIGTERM.
 #pragma once
 
 #include <string>
@@ -20,7 +24,11 @@ struct RunCommandOptions {
   std::string controller = "none";  // none | pd | miac | mrac | FILE (controller YAML)
   std::string robot;                // robot description NAME (models/robots/NAME.yaml) or FILE;
                                     // "" = the scenario's robot (default ballbot)
-  std::string out;                  // output folder (created)
+  // The truth scene MJCF, any file (sim::RunOptions::truth_model): overrides the scenario's
+  // `scene:` and the robot's truth model ("" = those).
+  std::string scene_file;
+  std::string out;         // output folder (must not exist, or be empty, unless overwrite)
+  bool overwrite = false;  // replace an existing `out` (when the new output is complete)
   // scenario keys set over the file, "key.path=value" (config::loadYamlFile with assignments)
   std::vector<std::string> sets;
 };
@@ -28,12 +36,18 @@ struct RunCommandOptions {
 int runCommand(const RunCommandOptions& options);
 
 // The pieces of runCommand, shared with `aimpc bench paper`:
-// the run options and the effective configuration text of `options` (throws on bad input,
-// naming the file, line and key path);
+// the run options and the effective configuration text of `options`; the truth world is built
+// once (and thrown away), so that a scene that does not load and a bad `door.scene:` override
+// fail here, before any output. Throws on bad input, naming the file, line and key path.
 void prepareRun(const RunCommandOptions& options, sim::RunOptions& run, std::string& effective);
-// one run writing out/effective_config.yaml, log.csv, timing.csv, summary.json; returns the
-// exit code (0 success, 1 task failure, 2 bad input or I/O, with `error` set).
-int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& out,
-                sim::RunSummary& summary, std::string& error);
+// One run writing dir/effective_config.yaml, log.csv, timing.csv, summary.json (`dir` is made
+// when missing; the caller owns it: a staging folder). Every file is flushed, fsynced and
+// checked. Returns the exit code: 0 success; 1 task failure, interrupted run, or a file of the
+// run that could not be written (`error` names it and the reason; summary.fault says it too);
+// 2 nothing ran: the folder or effective_config.yaml could not be written, or bad options
+// (`error` set). Messages name `shown_dir` in place of `dir` when given (the folder `dir`
+// becomes).
+int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& dir,
+                sim::RunSummary& summary, std::string& error, const std::string& shown_dir = "");
 
 }  // namespace aimpc::apps

@@ -3,3 +3,8 @@ target_compile_definitions(apps_cli_test PRIVATE AIMPC_BINARY="$<TARGET_FILE:aim
                                                   AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
 add_dependencies(apps_cli_test aimpc)
 aimpc_add_test(apps_paper_targets_test SOURCES paper_targets_test.cpp LIBS aimpc_paper_targets)
+aimpc_add_test(apps_data_safety_test SOURCES data_safety_test.cpp
+  LIBS aimpc_app_output nlohmann_json::nlohmann_json)
+target_compile_definitions(apps_data_safety_test PRIVATE AIMPC_BINARY="$<TARGET_FILE:aimpc>"
+                                                         AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
+add_dependencies(apps_data_safety_test aimpc)

@@ -13,6 +13,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "temp_dir.h"
+
 #ifndef AIMPC_BINARY
 #error "AIMPC_BINARY must point at the aimpc executable"
 #endif
@@ -23,6 +25,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using aimpc::testing::UniqueTempDir;
 
 struct Result {
   int code;
@@ -69,12 +72,7 @@ class BadScenario : public ::testing::Test {
     EXPECT_NE(r.output.find(message), std::string::npos) << "output: " << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "out")) << "nothing may run or be written";
   }
-  fs::path dir_ = fs::path(::testing::TempDir()) /
-                  ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  void SetUp() override {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
+  UniqueTempDir dir_{::testing::UnitTest::GetInstance()->current_test_info()->name()};
 };
 
 TEST_F(BadScenario, UnknownKey) {
@@ -118,8 +116,8 @@ TEST_F(BadScenario, SectionOfAnotherTask) {
 }
 
 TEST(Cli, MissingScenarioFileAndBadFlags) {
-  const fs::path never =
-      fs::path(::testing::TempDir()) / ("aimpc_cli_never_" + std::to_string(::getpid()));
+  const UniqueTempDir dir("cli_missing");
+  const fs::path never = dir / "never";
   Result r = aimpc("run --scenario /nonexistent/x.yaml --out " + never.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/nonexistent/x.yaml"), std::string::npos) << r.output;
@@ -129,9 +127,54 @@ TEST(Cli, MissingScenarioFileAndBadFlags) {
   EXPECT_FALSE(fs::exists(never));
 }
 
+// A --duration that is not a finite number in range is refused by the parser, naming the flag,
+// before anything runs.
+TEST(Cli, NonFiniteDurationIsRefused) {
+  const UniqueTempDir dir("cli_non_finite");
+  for (const char* value : {"nan", "NaN", "inf", "-inf", "-1", "0"}) {
+    const Result r = aimpc("run --scenario drive --duration " + std::string(value) + " --out " +
+                           (dir / "out").string());
+    EXPECT_EQ(r.code, 2) << value << ": " << r.output;
+    EXPECT_NE(r.output.find("--duration"), std::string::npos) << value << ": " << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out")) << value;
+  }
+  const Result seed = aimpc("run --scenario drive --seed -1 --out " + (dir / "out").string());
+  EXPECT_EQ(seed.code, 2) << seed.output;
+  EXPECT_NE(seed.output.find("--seed"), std::string::npos) << seed.output;
+}
+
+// --scene-file replaces the scenario's scene by any MJCF: a copy of the door scene whose handle
+// is 16 cm lower than the gripper is the one simulated (the grasp misses it, exit code 1), and it
+// is recorded in effective_config.yaml; a file that is not there is bad input.
+TEST(Cli, SceneFileReplacesTheScenariosScene) {
+  const UniqueTempDir dir("cli_scene_file");
+  const fs::path models = fs::canonical(fs::path(AIMPC_CONFIG_DIR) / ".." / "models");
+  fs::create_directories(dir / "truth");
+  fs::create_directory_symlink(models / "common", dir / "common");  // ../common/*.xml
+  for (const auto& e : fs::directory_iterator(models / "truth"))
+    fs::create_symlink(e.path(), dir / "truth" / e.path().filename());
+  std::string scene = readFile(models / "truth" / "door.xml");
+  const std::string handle = R"(<site name="door_handle" pos="0 -0.75 1.16")";
+  ASSERT_NE(scene.find(handle), std::string::npos);
+  scene.replace(scene.find(handle), handle.size(), R"(<site name="door_handle" pos="0 -0.75 1.0")");
+  const fs::path file = dir / "truth" / "low_handle.xml";
+  std::ofstream(file) << scene;
+  Result r = aimpc("run --scenario door_light --duration 0.5 --scene-file " + file.string() +
+                   " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("grasp missed"), std::string::npos) << r.output;
+  EXPECT_NE(readFile(dir / "out" / "effective_config.yaml").find("scene_file: \"" + file.string()),
+            std::string::npos);
+  r = aimpc("run --scenario door_light --scene-file " + (dir / "none.xml").string() + " --out " +
+            (dir / "out2").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--scene-file"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
 TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {
-  const fs::path out = fs::path(::testing::TempDir()) / "cli_good_run";
-  fs::remove_all(out);
+  const UniqueTempDir dir("cli_good_run");
+  const fs::path out = dir / "out";
   const Result r = aimpc("run --scenario drive --duration 0.5 --out " + out.string());
   EXPECT_EQ(r.code, 0) << r.output;
   for (const char* f : {"effective_config.yaml", "log.csv", "timing.csv", "summary.json"})
@@ -162,8 +205,8 @@ TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {
 
 namespace {
 TEST(Cli, EveryLogRowHasAsManyFieldsAsTheHeader) {
-  const fs::path out = fs::path(::testing::TempDir()) / "cli_columns";
-  fs::remove_all(out);
+  const UniqueTempDir dir("cli_columns");
+  const fs::path out = dir / "out";
   ASSERT_EQ(aimpc("run --scenario balance --duration 0.2 --out " + out.string()).code, 0);
   std::istringstream log(readFile(out / "log.csv"));
   std::string line;
@@ -200,28 +243,21 @@ TEST(Cli, BenchMpcWithTheEnvironmentModelPrintsItsJson) {
 
 namespace {
 
-// A unique folder of this test run (two test runs at once cannot collide).
-fs::path uniqueDir(const std::string& name) {
-  std::string pattern = (fs::path(::testing::TempDir()) / (name + "_XXXXXX")).string();
-  return fs::path(mkdtemp(pattern.data()));
-}
-
 // `--robot NAME` picks the robot description: the fixed-base arm reaches with its own model.
 TEST(CliRobot, RobotFlagRunsTheSecondRobot) {
-  const fs::path dir = uniqueDir("cli_robot");
+  const UniqueTempDir dir("cli_robot");
   const Result r = aimpc("run --scenario arm4_reach --robot arm4 --duration 0.5 --out " +
                          (dir / "out").string());
   EXPECT_EQ(r.code, 0) << r.output;
   const std::string summary = readFile(dir / "out" / "summary.json");
   EXPECT_NE(summary.find("\"robot\": \"arm4\""), std::string::npos) << summary;
   EXPECT_NE(readFile(dir / "out" / "log.csv").find(",q_wrist_pitch,"), std::string::npos);
-  fs::remove_all(dir);
 }
 
 // A robot description is strict like every other file: a misspelled key names file, line and
 // the key, and nothing is written.
 TEST(CliRobot, MisspelledRobotKeyIsRejectedBeforeAnythingRuns) {
-  const fs::path dir = uniqueDir("cli_bad_robot");
+  const UniqueTempDir dir("cli_bad_robot");
   std::string robot =
       readFile(fs::path(AIMPC_CONFIG_DIR) / ".." / "models" / "robots" / "arm4.yaml");
   const std::string from = "gripper_body: gripper";
@@ -240,7 +276,6 @@ TEST(CliRobot, MisspelledRobotKeyIsRejectedBeforeAnythingRuns) {
   EXPECT_NE(r.output.find("arm4_typo.yaml:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("griper_body: unknown key"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
-  fs::remove_all(dir);
 }
 
 }  // namespace
@@ -281,7 +316,7 @@ namespace {
 // summary with every run's metrics and MPC update times, the paper-like run's weight in its
 // effective configuration, and the exit code of its targets.
 TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
-  const fs::path dir = uniqueDir("cli_bench_paper");
+  const UniqueTempDir dir("cli_bench_paper");
   const Result r = aimpc(
       "bench paper --scenarios lift --controllers mrac --profiles sim "
       "--no-plots --jobs 1 --out " +
@@ -303,13 +338,12 @@ TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
   const std::string effective =
       readFile(dir / "out" / "paperlike" / "lift_mrac_sim" / "effective_config.yaml");
   EXPECT_NE(effective.find("position_weight: 1000"), std::string::npos) << effective;
-  fs::remove_all(dir);
 }
 
 // `--set` changes a scenario key over the file (recorded in the effective configuration); a
 // misspelled key or a malformed assignment is a clear error naming it, before any output.
 TEST(Cli, RunSetOverridesAScenarioKeyAndRejectsBadOnes) {
-  const fs::path dir = uniqueDir("cli_set");
+  const UniqueTempDir dir("cli_set");
   Result r = aimpc("run --scenario balance --duration 0.2 --set loop.fall_tilt_deg=25 --out " +
                    (dir / "ok").string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -324,7 +358,6 @@ TEST(Cli, RunSetOverridesAScenarioKeyAndRejectsBadOnes) {
             std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir / "bad"));
-  fs::remove_all(dir);
 }
 
 // `bench mpc --problem door` times the door task's own problem in closed loop: one JSON object
