@@ -206,9 +206,11 @@ int runCommand(const RunCommandOptions& o) {
              run.scenario.name,
              summary.succeeded() && error.empty()
                  ? "success"
-                 : (summary.interrupted ? "INTERRUPTED" : "FAILED"),
+                 : (summary.interrupted ? "INTERRUPTED"
+                                        : (summary.safety_aborted ? "ABORTED" : "FAILED")),
              summary.max_tilt_deg, summary.solve_ms_p50, summary.real_time_factor,
-             summary.fault.empty() ? "" : " - " + summary.fault);
+             (summary.fault.empty() ? "" : " - " + summary.fault) +
+                 (summary.safety_aborted ? " - safety: " + summary.safety_reason : ""));
   std::fflush(stdout);
   if (!error.empty()) {
     fmt::print(stderr, "aimpc run: {}\n", error);

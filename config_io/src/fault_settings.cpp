@@ -46,4 +46,28 @@ std::vector<sim::Fault> readFaults(const YamlNode& node, std::string_view key) {
   return out;
 }
 
+control::SafetySettings readSafety(const YamlNode& node, std::string_view key) {
+  control::SafetySettings s;
+  if (!node.has(key)) return s;
+  const YamlNode n = node.child(key);
+  s.enabled = n.booleanOr("enabled", s.enabled);
+  s.max_policy_age = n.numberOr("max_policy_age", s.max_policy_age, Range{0.0, 10.0, false, true});
+  s.max_failed_updates = n.integerOr("max_failed_updates", s.max_failed_updates, 1, 100000);
+  s.max_bad_reading_time =
+      n.numberOr("max_bad_reading_time", s.max_bad_reading_time, Range{0.0, 10.0, false, true});
+  s.max_tilt_deg = n.numberOr("max_tilt_deg", s.max_tilt_deg, Range{0.0, 90.0, false, true});
+  s.max_tilt_rate_deg_s =
+      n.numberOr("max_tilt_rate_deg_s", s.max_tilt_rate_deg_s, Range{0.0, 1e4, false, true});
+  s.max_force = n.numberOr("max_force", s.max_force, Range{0.0, 1e4, false, true});
+  s.force_time = n.numberOr("force_time", s.force_time, Range{0.0, 60.0, false, true});
+  s.max_saturation_time =
+      n.numberOr("max_saturation_time", s.max_saturation_time, Range{0.0, 60.0, false, true});
+  s.max_gated_time = n.numberOr("max_gated_time", s.max_gated_time, Range{0.0, 60.0, false, true});
+  s.max_tracking_error =
+      n.numberOr("max_tracking_error", s.max_tracking_error, Range{0.0, 10.0, false, true});
+  s.tracking_time = n.numberOr("tracking_time", s.tracking_time, Range{0.0, 60.0, false, true});
+  n.finish();
+  return s;
+}
+
 }  // namespace aimpc::config

@@ -160,6 +160,7 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.disturbance_start = dist.number("start", nonNegative());
   }
   s.faults = readFaults(node);
+  s.safety = readSafety(node);
   node.finish();
   return s;
 }

@@ -30,6 +30,7 @@ control::ControllerConfig controllerConfig(
   for (const auto& [name, value] : scenario.initial_pose)
     c.task.initial_pose[name] = value;
   c.mpc = mpc;
+  c.safety = scenario.safety;
   c.interaction = std::move(interaction);
   c.realtime = realtime;
   return c;

@@ -124,6 +124,17 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
                       {"stiffness", e.stiffness},
                       {"static_force", e.static_force},
                       {"virtual_force", vec3(e.virtual_force)}};
+  Json events = Json::array();
+  for (const RunSummary::SafetyEvent& ev : r.safety_events)
+    events.push_back({{"time_s", ev.time},
+                      {"trigger", ev.trigger},
+                      {"action", ev.action},
+                      {"value", ev.value},
+                      {"limit", ev.limit}});
+  j["safety"] = {{"aborted", r.safety_aborted},
+                 {"reason", r.safety_reason},
+                 {"events", events},
+                 {"events_seen", r.safety_events_seen}};
   // task-specific metrics
   j["grasp_force_n"] = {{"mean", r.grasp_force_mean}, {"max", r.grasp_force_max}};
   if (o.scenario.task == TaskType::kDoor)

@@ -191,10 +191,16 @@ INSTANTIATE_TEST_SUITE_P(Profiles, Push, ::testing::Values("sim", "hardware"),
                          [](const auto& info) { return std::string(info.param); });
 
 // Why the scenario gives the MPC the rail's guide: without it the MPC leans on the handle, the
-// rail carries the robot's weight and the PD-controlled push falls over.
-TEST(PushWithoutGuide, PdFalls) {
+// rail carries the robot's weight and the PD-controlled push falls over; the safety supervisor
+// aborts it before (the robot stays up, the run is no success).
+TEST(PushWithoutGuide, PdFallsUnlessTheSupervisorAbortsIt) {
   RunOptions o = options("push", "sim", "pd");
   o.scenario.guide_mass = o.scenario.guide_stiffness = o.scenario.guide_damping = 0.0;
+  const RunSummary supervised = run(o);
+  EXPECT_FALSE(supervised.fell) << supervised.fault;
+  EXPECT_TRUE(supervised.safety_aborted);
+  EXPECT_FALSE(supervised.succeeded());
+  o.scenario.safety.enabled = false;
   const RunSummary r = run(o);
   EXPECT_TRUE(r.fell);
 }

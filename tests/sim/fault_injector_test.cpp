@@ -154,8 +154,10 @@ TEST(FaultInjector, UnknownInputIsRejectedNamingTheFault) {
   f.kind = FaultKind::kDeadMotor;
   f.input = "knee";
   f.duration = 1.0;
+  Fault fine;
+  fine.duration = 0.1;
   try {
-    FaultInjector fi({Fault{}, f}, pm.robot, 1);
+    FaultInjector fi({fine, f}, pm.robot, 1);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("faults[1] (dead_motor)"), std::string::npos) << e.what();

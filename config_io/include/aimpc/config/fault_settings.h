@@ -8,6 +8,10 @@
 //   saturation: `input` and `limit` [N m] >= 0;
 //   mpc_stall, mpc_failure: nothing more.
 // Keys that do not belong to the kind are unknown keys.
+// Also the `safety:` section: the supervisor's limits (control/safety_supervisor.h), each key
+// optional with its default: enabled, max_policy_age [s], max_failed_updates, max_bad_reading_time
+// [s], max_tilt_deg [deg], max_tilt_rate_deg_s [deg/s], max_force [N], force_time [s],
+// max_saturation_time [s], max_gated_time [s], max_tracking_error [m], tracking_time [s].
 #pragma once
 
 #include <vector>
@@ -19,5 +23,7 @@ namespace aimpc::config {
 
 // The list at `key` of `node` (absent: none).
 std::vector<sim::Fault> readFaults(const YamlNode& node, std::string_view key = "faults");
+// The map at `key` of `node` (absent: the defaults).
+control::SafetySettings readSafety(const YamlNode& node, std::string_view key = "safety");
 
 }  // namespace aimpc::config

@@ -41,6 +41,8 @@ struct Scenario : control::TaskSettings {
   // Faults the world injects (optional `faults:` list; fault_injector.h). The controller is not
   // told.
   std::vector<Fault> faults;
+  // The controller's safety supervisor limits (optional `safety:` section; safety_supervisor.h).
+  control::SafetySettings safety;
 };
 
 }  // namespace aimpc::sim
