@@ -3,14 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "aimpc/config/config_writer.h"
 #include "aimpc/config/yaml_config.h"
+#include "temp_dir.h"
 
 namespace aimpc::config {
 namespace {
@@ -28,28 +27,6 @@ std::string errorOf(const std::function<void()>& f) {
 YamlDocument load(const std::string& text) {
   return loadYamlString(text, "cfg.yaml");
 }
-
-// A file in a fresh temporary directory, removed with the fixture.
-class TempDir {
- public:
-  TempDir() : path_(std::filesystem::temp_directory_path() / ("aimpc_config_test_" + unique())) {
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() { std::filesystem::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream(file) << text;
-    return file.string();
-  }
-  std::string path() const { return path_.string(); }
-
- private:
-  static std::string unique() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    return std::string(info->test_suite_name()) + "_" + info->name();
-  }
-  std::filesystem::path path_;
-};
 
 TEST(ConfigError, FormatsFileLineKeyPathAndMessage) {
   const ConfigError with_line("a.yaml", 7, "solver.min_step", "must be > 0, got 0");
@@ -379,7 +356,7 @@ TEST(YamlConfig, SyntaxErrorLine) {
   EXPECT_EQ(errorOf([] { load("a: 1\nb: [1, 2\nc: 3\n"); }),
             "cfg.yaml:3: invalid YAML: end of sequence flow not found");
   EXPECT_EQ(errorOf([] { load("a: 1\n b: 2\n"); }), "cfg.yaml:2: invalid YAML: illegal map value");
-  const TempDir dir;
+  const aimpc::testing::UniqueTempDir dir("config_test");
   const std::string file = dir.write("bad.yaml", "solver:\n  a: 1\n\tb: 2\n");
   EXPECT_EQ(errorOf([&] { loadYamlFile(file); }),
             file + ":3: invalid YAML: illegal tab when looking for indentation");
@@ -388,15 +365,16 @@ TEST(YamlConfig, SyntaxErrorLine) {
 TEST(YamlConfig, MissingFile) {
   EXPECT_EQ(errorOf([] { loadYamlFile("/nonexistent/dir/mpc.yaml"); }),
             "/nonexistent/dir/mpc.yaml: cannot open file");
-  const TempDir dir;
-  EXPECT_EQ(errorOf([&] { loadYamlFile(dir.path()); }), dir.path() + ": cannot open file");
+  const aimpc::testing::UniqueTempDir dir("config_missing_file");
+  EXPECT_EQ(errorOf([&] { loadYamlFile(dir.path().string()); }),
+            dir.path().string() + ": cannot open file");
 }
 
 // Assignments over a file (aimpc run --set): new and existing keys, nested maps created, the
 // value checked by the readers as if it were in the file (without the file's line for it), and
 // malformed assignments named.
 TEST(YamlConfig, AssignmentsOverAFile) {
-  const TempDir dir;
+  const aimpc::testing::UniqueTempDir dir("config_test");
   const std::string file = dir.write("s.yaml", "door:\n  weight: 1.0e5\n  side: left\n");
   const YamlDocument doc =
       loadYamlFile(file, {"door.weight=1e3", "door.scene.yaw_deg=25", "extra=[1, 2]"});
@@ -418,7 +396,7 @@ TEST(YamlConfig, AssignmentsOverAFile) {
 }
 
 TEST(YamlConfig, LoadsFile) {
-  const TempDir dir;
+  const aimpc::testing::UniqueTempDir dir("config_test");
   const std::string file = dir.write("mpc.yaml", "horizon: 1.5\nsteps: 0\n");
   const YamlDocument doc = loadYamlFile(file);
   EXPECT_EQ(doc.file(), file);

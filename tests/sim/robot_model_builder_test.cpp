@@ -5,9 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
-
 #include "aimpc/model/forward_dynamics.h"
 #include "aimpc/model/frame_kinematics.h"
 #include "aimpc/model/inverse_dynamics.h"
@@ -15,16 +12,10 @@
 #include "aimpc/model/mass_matrix.h"
 #include "aimpc/sim/planning_actuation.h"
 #include "ballbot_fixture.h"
+#include "temp_dir.h"
 
 namespace aimpc::sim {
 namespace {
-
-// A file name in a folder of this test run alone (two runs at once cannot collide).
-std::string uniquePath(const std::string& file) {
-  std::string dir = ::testing::TempDir() + "aimpc_builder_XXXXXX";
-  if (!mkdtemp(dir.data())) return ::testing::TempDir() + file;
-  return dir + "/" + file;
-}
 
 using testing::PlanningModel;
 using testing::RandomState;
@@ -128,9 +119,10 @@ TEST(RobotModelBuilder, ForwardDynamicsEqualsMujocoWithWheelMap) {
 }
 
 TEST(RobotModelBuilder, RejectsUnsupportedJointNamingIt) {
-  const std::string path = uniquePath("ball_joint.xml");
-  std::ofstream(path) << R"(<mujoco><worldbody><body name="b"><joint name="spin" type="ball"/>
-    <geom size="0.1" mass="1"/></body></worldbody></mujoco>)";
+  const testing::UniqueTempDir dir("builder_ball_joint");
+  const std::string path = dir.write(
+      "ball_joint.xml", R"(<mujoco><worldbody><body name="b"><joint name="spin" type="ball"/>
+    <geom size="0.1" mass="1"/></body></worldbody></mujoco>)");
   const MjModelPtr m = loadModel(path);
   try {
     buildRobotModel(m.get());
@@ -154,8 +146,8 @@ TEST(RobotModelBuilder, RejectsMissingSiteNamingIt) {
 }
 
 TEST(LoadModel, MalformedFileNamesPathAndReason) {
-  const std::string path = uniquePath("malformed.xml");
-  std::ofstream(path) << "<mujoco><worldbody><body></worldbody>";
+  const testing::UniqueTempDir dir("builder_malformed");
+  const std::string path = dir.write("malformed.xml", "<mujoco><worldbody><body></worldbody>");
   try {
     loadModel(path);
     FAIL() << "expected MujocoError";
@@ -164,7 +156,7 @@ TEST(LoadModel, MalformedFileNamesPathAndReason) {
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find("cannot load MJCF"), std::string::npos) << what;
   }
-  EXPECT_THROW(loadModel(uniquePath("does_not_exist.xml")), MujocoError);
+  EXPECT_THROW(loadModel((dir / "does_not_exist.xml").string()), MujocoError);
 }
 
 }  // namespace

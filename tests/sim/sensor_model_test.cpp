@@ -6,10 +6,7 @@
 #include "aimpc/sim/sensor_model.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include "aimpc/control/state_estimator.h"
@@ -17,6 +14,7 @@
 #include "aimpc/sim/ballbot_state.h"
 #include "allocation_counter.h"
 #include "ballbot_fixture.h"
+#include "temp_dir.h"
 
 namespace aimpc::sim {
 namespace {
@@ -395,28 +393,8 @@ constexpr const char* kArmPlanning = R"(<mujoco model="arm_planning">
 </mujoco>
 )";
 
-// A unique temporary folder, removed at the end of the scope.
-struct TempDir {
-  TempDir() {
-    std::string tmpl =
-        (std::filesystem::temp_directory_path() / "aimpc_sensor_model_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  std::string write(const std::string& name, const char* text) const {
-    const std::string file = (path / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-  std::filesystem::path path;
-};
-
 TEST(SensorModel, WithoutOmniwheelsOnlyJointEncodersAndTorques) {
-  const TempDir tmp;
+  const aimpc::testing::UniqueTempDir tmp("sensor_model");
   const MjModelPtr truth = loadModel(tmp.write("arm_truth.xml", kArmTruth));
   const MjModelPtr planning_mj = loadModel(tmp.write("arm_planning.xml", kArmPlanning));
   RobotModelOptions options;
