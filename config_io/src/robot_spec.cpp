@@ -14,13 +14,17 @@ std::string robotPath(const std::string& s) {
 
 sim::RobotSpec readRobotSpec(const YamlNode& node, const std::string& file) {
   namespace fs = std::filesystem;
+  const ErrorCollector errors(node);
   sim::RobotSpec r;
   r.file = file;
   r.name = node.string("name");
   const fs::path dir = fs::absolute(fs::path(file)).parent_path();
   const auto model = [&](const char* key) {
+    const int before = node.errorCount();
     const fs::path p = (dir / node.string(key)).lexically_normal();
-    if (!fs::exists(p)) node.fail(key, "no such file: " + p.string());
+    std::error_code error;
+    if (node.errorCount() == before && !fs::is_regular_file(p, error))
+      node.reject(key, "no such file: " + p.string());
     return p.string();
   };
   r.truth_model = model("truth_model");
@@ -36,6 +40,7 @@ sim::RobotSpec readRobotSpec(const YamlNode& node, const std::string& file) {
       r.initial_pose[dof] = pose.number(dof, inRange(-10.0, 10.0));
   }
   node.finish();
+  errors.check();
   return r;
 }
 

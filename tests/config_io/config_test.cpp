@@ -429,6 +429,207 @@ TEST(YamlConfig, StructuralChecks) {
   EXPECT_EQ(load("# nothing\n").root().numberOr("x", 2.0), 2.0);
 }
 
+// Finding: a 9-line "billion laughs" (each level an anchored list of nine aliases of the level
+// before: 9^9 strings) hung the loader in its walk of the expanded tree. The parser's events are
+// counted first, each alias as the size of what it repeats, and the load stops at the limit.
+// Level i of a "billion laughs": an anchored list of nine aliases of level i - 1 (of "x" at 0).
+std::string bombLevel(int level) {
+  const char name = static_cast<char>('a' + level);
+  std::string list;
+  list.append("&").push_back(name);
+  list.append(" [");
+  for (int i = 0; i < 9; ++i) {
+    if (i > 0) list.append(", ");
+    if (level == 0) {
+      list.append("\"x\"");
+    } else {
+      list.push_back('*');
+      list.push_back(static_cast<char>(name - 1));
+    }
+  }
+  list.append("]");
+  return list;
+}
+
+TEST(YamlConfig, AliasBombIsRefusedQuickly) {
+  std::string bomb;  // a: &a ["x", ...], b: &b [*a, ...], ..., i: &i [*h, ...]: 9^9 strings
+  for (int level = 0; level < 9; ++level) {
+    bomb.push_back(static_cast<char>('a' + level));
+    bomb.append(": ").append(bombLevel(level)).append("\n");
+  }
+  try {
+    load(bomb);
+    FAIL() << "the alias bomb loaded";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("nodes with aliases expanded"), std::string::npos) << what;
+    EXPECT_NE(what.find("alias bomb"), std::string::npos) << what;
+    EXPECT_EQ(what.rfind("cfg.yaml:", 0), 0u) << what;
+    EXPECT_GT(e.line(), 1);  // the alias that crossed the limit
+    EXPECT_LE(e.line(), 9);
+  }
+  // The same bomb as a --set value (parsed apart from the file): the tree walk's budget.
+  const aimpc::testing::UniqueTempDir dir("config_alias_bomb");
+  const std::string file = dir.write("s.yaml", "a: 1\n");
+  std::string value = "[";  // the same levels as one flow sequence
+  for (int level = 0; level < 9; ++level)
+    value.append(level > 0 ? ", " : "").append(bombLevel(level));
+  value.append("]");
+  const std::string set_error = errorOf([&] { loadYamlFile(file, {"bomb=" + value}); });
+  EXPECT_NE(set_error.find("nodes with aliases expanded"), std::string::npos) << set_error;
+  // More aliases than the limit, each small.
+  std::string many = "a: &a 1\nb: [";
+  for (int i = 0; i <= kMaxYamlAliases; ++i)
+    many += (i ? ", " : "") + std::string("*a");
+  many += "]\n";
+  EXPECT_EQ(errorOf([&] { load(many); }), "cfg.yaml:2: more than 1000 aliases");
+  // Honest anchors and aliases still load.
+  const YamlDocument doc = load("gains: &g {k: 1.5, d: 0.5}\ncopy: *g\nlist: [*g, *g]\n");
+  EXPECT_EQ(doc.root().child("copy").number("k"), 1.5);
+  EXPECT_EQ(doc.root().list("list").size(), 2u);
+}
+
+// Finding: `duration: "9.0"` was read as the number 9. A quoted scalar (or one tagged !!str) is
+// a string: an error where a number, an integer or a boolean is expected; a string reader takes it.
+TEST(YamlConfig, QuotedNumberIsAString) {
+  const YamlDocument doc = load(
+      "duration: \"9.0\"\n"
+      "steps: '3'\n"
+      "flag: \"true\"\n"
+      "tagged: !!str 5\n"
+      "weights: [1, \"2\"]\n"
+      "plain: 9.0\n"
+      "name: \"ballbot\"\n");
+  const YamlNode root = doc.root();
+  EXPECT_EQ(errorOf([&] { root.number("duration"); }),
+            "cfg.yaml:1: duration: expected a number, got the quoted string \"9.0\"");
+  EXPECT_EQ(errorOf([&] { root.numberOr("duration", 1.0); }),
+            "cfg.yaml:1: duration: expected a number, got the quoted string \"9.0\"");
+  EXPECT_EQ(errorOf([&] { root.integer("steps"); }),
+            "cfg.yaml:2: steps: expected an integer, got the quoted string \"3\"");
+  EXPECT_EQ(errorOf([&] { root.boolean("flag"); }),
+            "cfg.yaml:3: flag: expected true or false, got the quoted string \"true\"");
+  EXPECT_EQ(errorOf([&] { root.number("tagged"); }),
+            "cfg.yaml:4: tagged: expected a number, got the string '5' (tagged !!str)");
+  EXPECT_EQ(errorOf([&] { root.numbers("weights"); }),
+            "cfg.yaml:5: weights[1]: expected a number, got the quoted string \"2\"");
+  EXPECT_EQ(root.number("plain"), 9.0);
+  EXPECT_EQ(root.string("name"), "ballbot");
+  EXPECT_EQ(root.string("duration"), "9.0");  // a string it is
+}
+
+// Finding: only the first error of a file was reported. Within an ErrorCollector every reader
+// records its error and goes on (a mistyped map's keys are not reported again); check() throws
+// one ConfigError listing all as file:line: key.path: message, unknown keys first, then by line.
+TEST(YamlConfig, EveryErrorOfAFileIsReportedWithFileLineAndKey) {
+  const aimpc::testing::UniqueTempDir dir("config_every_error");
+  const std::string file = dir.write("settings.yaml",
+                                     "horizon: fast\n"       // 1: not a number
+                                     "solver:\n"             // 2: max_iterations missing
+                                     "  tolerance: -1\n"     // 3: out of range
+                                     "  line_search: 3\n"    // 4: not a map
+                                     "  max_iteratons: 5\n"  // 5: unknown
+                                     "weights: [1, x]\n"     // 6: element
+                                     "steps: 4\n");          // 7: fine
+  const YamlDocument doc = loadYamlFile(file);
+  const YamlNode root = doc.root();
+  std::string what;
+  try {
+    const ErrorCollector errors(root);
+    EXPECT_EQ(root.number("horizon", inRange(0.5, 1.5)), 1.0);  // a placeholder in the range
+    const YamlNode solver = root.child("solver");
+    EXPECT_EQ(solver.number("tolerance", positive()), 1.0);
+    const YamlNode line_search = solver.child("line_search");
+    EXPECT_EQ(line_search.numberOr("min_step", 0.1), 0.1);  // quiet: the map is reported
+    line_search.number("max_step");                         // not a second error
+    EXPECT_EQ(solver.integer("max_iterations", 1, 100), 1);
+    EXPECT_EQ(root.numbers("weights", 2), (std::vector<double>{0.0, 0.0}));
+    EXPECT_EQ(root.integer("steps", 1, 10), 4);
+    root.string("name");
+    EXPECT_EQ(root.errorCount(), 6);
+    doc.finish();
+    errors.check();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    what = e.what();
+    EXPECT_EQ(e.errors().size(), 7u);
+    EXPECT_EQ(e.line(), 5);  // the first one's
+    EXPECT_EQ(e.keyPath(), "solver.max_iteratons");
+  }
+  EXPECT_EQ(what,
+            file + ":5: solver.max_iteratons: unknown key (did you mean 'max_iterations'?)\n" +
+                file + ":1: horizon: expected a number, got 'fast'\n" + file +
+                ":2: solver.max_iterations: missing key\n" + file +
+                ":3: solver.tolerance: must be > 0, got -1\n" + file +
+                ":4: solver.line_search: expected a map, got '3'\n" + file +
+                ":6: weights[1]: expected a number, got 'x'\n" + file + ": name: missing key");
+  // Outside a collector (it has ended) the first error throws at once, alone.
+  EXPECT_EQ(errorOf([&] { root.number("horizon"); }),
+            file + ":1: horizon: expected a number, got 'fast'");
+  // fail() within a collector throws everything recorded so far, itself included.
+  try {
+    const ErrorCollector errors(root);
+    root.number("horizon");
+    root.fail("steps", "inconsistent");
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ":1: horizon: expected a number, got 'fast'\n" + file +
+                                         ":7: steps: inconsistent");
+  }
+  // A hundred errors are listed, the others counted.
+  std::string keys;
+  for (int i = 0; i < 150; ++i)
+    keys.append("unknown_").append(std::to_string(i)).append(": 1\n");
+  const YamlDocument many = load(keys);
+  try {
+    const ErrorCollector errors(many.root());
+    many.finish();
+    errors.check();
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.errors().size(), 101u);
+    EXPECT_EQ(std::string(e.errors()[99].what()), "cfg.yaml:100: unknown_99: unknown key");
+    EXPECT_EQ(std::string(e.errors()[100].what()), "cfg.yaml: and 50 more errors");
+  }
+  // Structural errors of a file: all of them at load time.
+  EXPECT_EQ(errorOf([] { load("a: 1\nb: 2\na: 3\nc.d: 4\nb: 5\n"); }),
+            "cfg.yaml:3: a: duplicate key (first at line 1)\n"
+            "cfg.yaml:4: c.d: key must not contain '.', '[' or ']'\n"
+            "cfg.yaml:5: b: duplicate key (first at line 2)");
+}
+
+// Finding: a misspelled required key said only "duration: missing key". The unknown key comes
+// first with the closest key the map was asked for (edit distance <= max(2, length / 3)).
+TEST(YamlConfig, UnknownKeySuggestsTheClosestKnownKey) {
+  const YamlDocument doc = load(
+      "name: t\n"
+      "durration: 9.0\n"
+      "positon_weight: 1\n"
+      "ofset_obsrver_gian: 5\n"
+      "verbose: true\n");
+  const YamlNode root = doc.root();
+  std::string what;
+  try {
+    const ErrorCollector errors(root);
+    root.string("name");
+    root.number("duration", positive());
+    root.numberOr("position_weight", 1.0);
+    root.numberOr("orientation_weight", 1.0);
+    root.numberOr("positions", 1.0);
+    root.numberOr("offset_observer_gain", 0.0);
+    root.finish();
+    errors.check();
+  } catch (const ConfigError& e) {
+    what = e.what();
+  }
+  EXPECT_EQ(what,
+            "cfg.yaml:2: durration: unknown key (did you mean 'duration'?)\n"
+            "cfg.yaml:3: positon_weight: unknown key (did you mean 'position_weight'?)\n"
+            // distance 3, a sixth of its 18 letters
+            "cfg.yaml:4: ofset_obsrver_gian: unknown key (did you mean 'offset_observer_gain'?)\n"
+            "cfg.yaml:5: verbose: unknown key\n"
+            "cfg.yaml: duration: missing key");
+}
+
 TEST(YamlConfig, Defaults) {
   const YamlDocument doc = load(
       "solver:\n"

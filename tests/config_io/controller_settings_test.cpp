@@ -38,7 +38,9 @@ TEST(ControllerSettings, RejectsBadValuesNamingTheKey) {
   EXPECT_EQ(error("controller: pd\npd:\n  stiffness: {tangential: 1, radial: 2}\n" + damping),
             "c.yaml:3: pd.stiffness.vertical: missing key");
   EXPECT_EQ(error("controller: pd\npd:\n  stiffness: {tangential: 1, radial: 2, vertical: 3, "
-                  "radiall: 4}\n" + damping).substr(0, 30),
+                  "radiall: 4}\n" +
+                  damping)
+                .substr(0, 30),
             "c.yaml:3: pd.stiffness.radiall");
   // the positional list of earlier versions: which axis is which is not said
   EXPECT_EQ(error("controller: pd\npd:\n  stiffness: [1, 2, 3]\n" + damping),
@@ -46,7 +48,12 @@ TEST(ControllerSettings, RejectsBadValuesNamingTheKey) {
             "along the manipulation direction, across it horizontally, and along the third axis)");
   EXPECT_EQ(error("controller: lqr\n"),
             "c.yaml:1: controller: must be one of pd, miac, mrac, got 'lqr'");
-  EXPECT_EQ(error("controller: mrac\nmrac:\n  lambda: 3\n"), "c.yaml:2: mrac.k_s: missing key");
+  EXPECT_EQ(error("controller: mrac\nmrac:\n  lambda: 3\n"),
+            "c.yaml:2: mrac.k_s: missing key\n"  // every one at once
+            "c.yaml:2: mrac.k_pi_inv: missing key\n"
+            "c.yaml:2: mrac.initial_estimate: missing key\n"
+            "c.yaml:2: mrac.max_impedance: missing key\n"
+            "c.yaml:2: mrac.max_static_force: missing key");
 }
 
 }  // namespace

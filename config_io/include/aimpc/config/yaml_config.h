@@ -11,6 +11,18 @@
 //   doc.finish();  // throws on the first key that nobody read
 //   log << effectiveYaml(doc);  // every value read, defaults applied
 //
+// Every error of a file at once: within an ErrorCollector (what readScenario, readMpcSettings,
+// readController and readRobotSpec use) the readers record their errors and go on with a
+// placeholder value, finish() records every unknown key, and check() throws one ConfigError
+// listing them all, one "<file>:<line>: <key.path>: <message>" a line (unknown keys first, as
+// a misspelled key explains the "missing key" of the right one; then in file order; the first
+// 100, then "<file>: and N more errors"):
+//   const ErrorCollector errors(node);
+//   const double horizon = node.number("horizon", positive());  // records, returns e.g. 1.0
+//   ...
+//   node.finish();
+//   errors.check();  // throws if anything was recorded
+//
 // Errors are ConfigError, what() = "<file>:<line>: <key.path>: <message>"; the line is left out
 // when unknown ("<file>: <key.path>: <message>") and the key path when empty (document level).
 // Key paths join map keys with '.' and list items with "[i]": "solver.line_search.min_step",
@@ -18,19 +30,23 @@
 // elements), "missing key" the line of the enclosing map's key (none at the document root).
 //
 // Accepted input: one YAML document whose top level is a map (an empty file is an empty map).
-// Map keys must be unique, non-empty scalars without '.', '[' or ']'; nesting is limited to 64
-// levels. Numbers are decimal floats or integers ("1", "-2.5e-3", "+.5"); YAML's ".nan" / ".inf"
-// and "nan" / "inf" parse but are rejected as non-finite. Integers are decimal without a
-// fraction. Booleans are exactly "true" or "false". Strings are any scalar. A null value
-// ("key:" or "key: ~") is not a value of any type; the *Or readers treat only an absent key as
-// "use the default".
+// Map keys must be unique, non-empty scalars without '.', '[' or ']'; nesting is limited to
+// kMaxYamlDepth (64) levels, a document to kMaxYamlNodes (100000) nodes counted with every alias
+// expanded (an "alias bomb" of nested anchors is refused while it is parsed, before anything
+// walks the tree) and kMaxYamlAliases (1000) aliases. Numbers are decimal floats or integers
+// ("1", "-2.5e-3", "+.5"); YAML's ".nan" / ".inf" and "nan" / "inf" parse but are rejected as
+// non-finite. Integers are decimal without a fraction. Booleans are exactly "true" or "false". A
+// quoted scalar ("9.0", '9') or one tagged !!str is a string: never a number, an integer or a
+// boolean. Strings are any scalar. A null value ("key:" or "key: ~") is not a value of any
+// type; the *Or readers treat only an absent key as "use the default".
 //
 // Reading: each reader marks its key as used and records the value it returns (the default when
 // the key is absent) in the document's effective configuration, in the order read. has() marks
 // nothing. finish() walks the node's subtree in file order and throws "unknown key" on the first
-// key not read, adding "(did you mean 'x'?)" when a key this map was asked for is within edit
-// distance 2 (insert, delete, substitute, swap adjacent). Maps and lists are only descended into
-// when their key was read (child, optionalChild, list).
+// key not read (within an ErrorCollector: records every one), adding "(did you mean 'x'?)" for
+// the closest key this map was asked for within edit distance max(2, length / 3) (insert,
+// delete, substitute, swap adjacent). Maps and lists are only descended into when their key was
+// read (child, optionalChild, list).
 //
 // YamlNode and YamlDocument are cheap handles sharing one document state (also kept alive by
 // nodes); they are not thread-safe. No units are implied: values are returned as written.
@@ -52,21 +68,32 @@
 
 namespace aimpc::config {
 
+// Limits of a loaded document (see above).
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr int kMaxYamlNodes = 100000;
+inline constexpr int kMaxYamlAliases = 1000;
+
 class ConfigError : public std::runtime_error {
  public:
   // line: 1-based, 0 = unknown. key_path: "" = the document itself.
   ConfigError(std::string file, int line, std::string key_path, std::string message);
+  // Several errors as one: what() lists every what() in the given order, one a line; file(),
+  // line(), keyPath() and message() are the first one's. `errors` must not be empty.
+  explicit ConfigError(std::vector<ConfigError> errors);
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }
   const std::string& keyPath() const { return key_path_; }
   const std::string& message() const { return message_; }
+  // The single errors: this one alone, or the list it was built from.
+  std::vector<ConfigError> errors() const;
 
  private:
   std::string file_;
   int line_;
   std::string key_path_;
   std::string message_;
+  std::vector<ConfigError> errors_;  // empty for a single error
 };
 
 // Accepted interval of a number; infinite bounds mean "unbounded on that side".
@@ -116,8 +143,14 @@ class YamlNode {
   // reading none of them: each still has to be read for finish() to accept it.
   std::vector<std::string> keys() const;
 
+  // Within an ErrorCollector a reader that records an error returns a placeholder: the fallback
+  // of an *Or reader, else a value inside the range (a number: the middle of a bounded range,
+  // min + 1 / max - 1 of a half-bounded one, 0 unbounded; an integer: 0 clamped into [min, max]),
+  // false, "", the first option, `size` such numbers / strings, an empty list, a quiet map.
+  //
   // Finite number in `range`. Errors: "missing key", "expected a number, got '<text>'" (or "got a
-  // map" / "a sequence" / "null"), "must be finite", "must be in [a, b], got <text>".
+  // map" / "a sequence" / "null" / "the quoted string \"9.0\""), "must be finite", "must be in
+  // [a, b], got <text>".
   double number(std::string_view key, const Range& range = any()) const;
   double numberOr(std::string_view key, double fallback, const Range& range = any()) const;
   // Integer in [min, max]. Errors: "expected an integer, got '2.5'", "must be >= 1, got 0".
@@ -149,27 +182,65 @@ class YamlNode {
   // The sequence of maps at `key`; item i has key path "key[i]". An absent key is an error.
   std::vector<YamlNode> list(std::string_view key) const;
 
-  // Throws ConfigError on the first key (in file order) of this subtree that was not read.
+  // True when `key` is present and its value is a map (marks nothing).
+  bool isMap(std::string_view key) const;
+
+  // Throws ConfigError on the first key (in file order) of this subtree that was not read;
+  // within an ErrorCollector records every such key instead.
   void finish() const;
   // Throws ConfigError(message) at `key` (its line when present), e.g. for cross-field checks;
-  // an empty key blames this node itself.
+  // an empty key blames this node itself. Within an ErrorCollector it is recorded and the
+  // exception lists every error recorded so far.
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+  // As fail, but within an ErrorCollector only records the error (and returns); marks `key` used.
+  void reject(std::string_view key, const std::string& message) const;
+  // Errors recorded so far in this document's ErrorCollector (0 outside one): a cross-field
+  // check is only meaningful when the values it combines were read without error.
+  int errorCount() const;
+
+  // Within an ErrorCollector, the readers of a node that could not be read (a missing or
+  // mistyped map, already reported) return their defaults or placeholders and record nothing.
 
  private:
   friend class YamlDocument;
+  friend class ErrorCollector;
   using Entry = std::pair<YAML::Node, YAML::Node>;  // key node, value node
 
-  YamlNode(std::shared_ptr<detail::DocumentState> state, YAML::Node map, std::string path,
-           int line);
+  YamlNode(std::shared_ptr<detail::DocumentState> state, YAML::Node map, std::string path, int line,
+           bool quiet = false);
   std::optional<Entry> find(std::string_view key) const;    // marks the key requested
   std::optional<Entry> lookup(std::string_view key) const;  // find, and mark it used if present
-  Entry require(std::string_view key) const;                // lookup or "missing key"
   std::string pathOf(std::string_view key) const;
+  ConfigError errorAt(std::string_view key, const std::string& message) const;
+  // The reader behind number(), integer(), ...: `fallback` = nullopt for a required key;
+  // `placeholder` is returned after a recorded error (fallback when there is one).
+  template <class T, class Convert, class Record>
+  T read(std::string_view key, std::optional<T> fallback, T placeholder, Convert convert,
+         Record record) const;
 
   std::shared_ptr<detail::DocumentState> state_;
   YAML::Node map_;
   std::string path_;
   int line_ = 0;
+  bool quiet_ = false;  // a map that could not be read: its errors are not reported
+};
+
+// While one exists, the readers of `node`'s document record their errors instead of throwing
+// (see the top of this file). Collectors nest: only the outermost one's check() throws, and the
+// record is cleared when the outermost one is made and when it ends.
+class ErrorCollector {
+ public:
+  explicit ErrorCollector(const YamlNode& node);
+  ~ErrorCollector();
+  ErrorCollector(const ErrorCollector&) = delete;
+  ErrorCollector& operator=(const ErrorCollector&) = delete;
+
+  // Outermost collector: throws one ConfigError listing every error recorded (unknown keys
+  // first, then by line; errors without a line last), if any. Nested: does nothing.
+  void check() const;
+
+ private:
+  std::shared_ptr<detail::DocumentState> state_;
 };
 
 // A loaded settings file: its root map plus the record of what was read.
@@ -189,8 +260,11 @@ class YamlDocument {
   std::shared_ptr<detail::DocumentState> state_;
 };
 
-// Errors: "<path>: cannot open file", "<path>:<line>: invalid YAML: <parser message>", and the
-// structural checks above ("duplicate key (first at line 3)", "expected a map at the top level").
+// Errors: "<path>: cannot open file", "<path>:<line>: invalid YAML: <parser message>", the
+// limits ("more than 100000 nodes with aliases expanded (an alias bomb?)", "more than 1000
+// aliases", "nesting deeper than 64 levels") and the structural checks above ("duplicate key
+// (first at line 3)", "expected a map at the top level"); every structural error of the file
+// at once.
 YamlDocument loadYamlFile(const std::string& path);
 // As loadYamlFile, with `file_name` used in error messages.
 YamlDocument loadYamlString(const std::string& text, const std::string& file_name);
