@@ -1,22 +1,29 @@
 # MPC settings (DESIGN.md section 6; `aimpc bench mpc`, `aimpc run`). Strict: every key below is
-# required, unknown keys are errors.
-horizon: 1.5                 # [s] prediction horizon T
+# required, unknown keys are errors. The ranges keep one MPC update bounded: the RK4 substeps of
+# an update (over the intervals h_k the sum of ceil(h_k / max_integration_step), at least 1
+# each, times iterations_per_update) must not exceed 10000, 150 times this file's 68 (about
+# 0.5 s of one core).
+horizon: 1.5                 # [s] prediction horizon T, in [0.01, 10]
 grid:
-  intervals: 40              # number of intervals N over the horizon (>= 2)
-  first_step: 0.02           # [s] first interval; later ones grow geometrically to fill T
-  max_integration_step: 0.03 # [s] longest RK4 substep of an interval (0 = one step each); the
-                             # a stiff identified environment (MIAC's 60-100 N s/m on the
-                             # light end effector) needs substeps: RK4 is stable for |l| h < 2.785
-iterations_per_update: 1     # SLQ iterations per MPC update (the paper: 1)
+  intervals: 40              # number of intervals N over the horizon, in [2, 1000]
+  first_step: 0.02           # [s] first interval, in [1e-4, 1] and <= T / N; later ones grow
+                             # geometrically to fill T
+  max_integration_step: 0.03 # [s] longest RK4 substep of an interval: 0 (one step each) or in
+                             # [1e-4, 1]; a stiff identified environment (MIAC's 60-100 N s/m on
+                             # the light end effector) needs substeps: RK4 is stable for
+                             # |l| h < 2.785
+iterations_per_update: 1     # SLQ iterations per MPC update, in [1, 1000] (the paper: 1)
 solver:
-  threads: 1                 # worker threads for the per-node linearization (1 = none)
-  relative_cost_tolerance: 1.0e-3   # stop when |dJ| / |J| falls below this
-  line_search:
-    min_step: 0.1            # smallest step alpha tried, in (0, 1]
-    step_factor: 0.5         # alpha <- alpha * step_factor, in (0, 1)
-    armijo: 1.0e-4           # sufficient-decrease factor, in (0, 1)
+  threads: 1                 # worker threads for the per-node linearization, in [1, 64] (1 = none)
+  relative_cost_tolerance: 1.0e-3   # [-] stop when |dJ| / |J| falls below this, in (0, 1]
+  line_search:               # alpha = 1, step_factor, step_factor^2, ... >= min_step: at most
+                             # 30 rollouts
+    min_step: 0.1            # [-] smallest step alpha tried, in [1e-6, 1]
+    step_factor: 0.5         # [-] alpha <- alpha * step_factor, in [0.01, 0.99]
+    armijo: 1.0e-4           # [-] sufficient-decrease factor, in (0, 1)
   regularization:            # Levenberg-Marquardt term added to Q_uu [cost / input^2]
-    initial: 1.0e-6
-    min: 1.0e-8
-    max: 1.0e8
-    factor: 10.0             # multiply / divide on failure / success, > 1
+    initial: 1.0e-6          # in [0, max]
+    min: 1.0e-8              # in [0, max]
+    max: 1.0e8               # in (0, 1e12]
+    factor: 10.0             # [-] multiply / divide on failure / success, in [1.5, 1000] (the
+                             # failures before max is reached stay few)
