@@ -99,5 +99,84 @@ TEST(Scenario, HandleHeightOfTheSceneAndOfTheTask) {
             std::string::npos);
 }
 
+// Finding: `scene:` loaded any .xml on disk ("models/truth/" + scene + ".xml" with '..' in it).
+// It names a model of models/truth; a path is refused, naming the --scene-file option.
+TEST(Scenario, SceneIsAModelNameNotAPath) {
+  for (const char* path : {"../../../tmp/door", "/tmp/door", "sub/door", "..", "..\\door"}) {
+    const std::string error = errorOf(std::string(kBase) + "scene: '" + path + "'\n");
+    EXPECT_EQ(error.rfind("s.yaml:7: scene: must be a model name in models/truth", 0), 0u)
+        << path << ": " << error;
+    EXPECT_NE(error.find("--scene-file option of aimpc run"), std::string::npos) << error;
+  }
+  const std::string missing = errorOf(std::string(kBase) + "scene: no_such_scene\n");
+  EXPECT_EQ(missing.rfind("s.yaml:7: scene: no model 'no_such_scene' in models/truth", 0), 0u)
+      << missing;
+  const sim::Scenario door =
+      readScenario(loadYamlString(std::string(kBase) + "scene: door\n", "s.yaml").root());
+  EXPECT_EQ(door.scene, "door");
+  // Every shipped scenario loads, and names its scene (if any) as a model.
+  for (const char* name : {"arm4_push", "arm4_reach", "balance", "door_heavy", "door_light",
+                           "drive", "lift", "push", "reach"}) {
+    const sim::Scenario s = readScenario(loadYamlFile(scenarioPath(name)).root());
+    EXPECT_EQ(s.scene.find_first_of("/\\."), std::string::npos) << name << ": " << s.scene;
+  }
+}
+
+// Finding: mpc_period 0.0055 was rounded to 6 ticks of the 1 ms timestep without a word. The
+// scenario does not know the timestep; checkLoopTiming checks both loop periods against it.
+TEST(Scenario, MpcPeriodMustBeAMultipleOfTheTimestep) {
+  const auto error = [](double mpc_period, double log_period, double timestep) {
+    sim::Scenario s;
+    s.mpc_period = mpc_period;
+    s.log_period = log_period;
+    try {
+      checkLoopTiming(s, timestep, "s.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(error(0.005, 0.01, 0.001), "<no error>");
+  EXPECT_EQ(error(0.003, 0.007, 0.001), "<no error>");  // 2.9999999999999996 steps: rounding
+  EXPECT_EQ(error(0.004, 0.01, 0.002), "<no error>");
+  EXPECT_EQ(error(0.0055, 0.01, 0.001),
+            "s.yaml: loop.mpc_period: must be a whole multiple of the control timestep 0.001 s "
+            "(the truth model's), got 0.0055 s = 5.5 timesteps");
+  EXPECT_EQ(error(0.005, 0.0105, 0.001),
+            "s.yaml: loop.log_period: must be a whole multiple of the control timestep 0.001 s "
+            "(the truth model's), got 0.0105 s = 10.5 timesteps");
+  EXPECT_EQ(error(0.0005, 0.0105, 0.001),
+            "s.yaml: loop.mpc_period: must be a whole multiple of the control timestep 0.001 s "
+            "(the truth model's), got 0.0005 s = 0.5 timesteps\n"
+            "s.yaml: loop.log_period: must be a whole multiple of the control timestep 0.001 s "
+            "(the truth model's), got 0.0105 s = 10.5 timesteps");
+  EXPECT_NE(error(0.005, 0.01, 0.002).find("loop.mpc_period"), std::string::npos);
+  sim::Scenario s;
+  EXPECT_THROW(checkLoopTiming(s, 0.0, "s.yaml"), std::invalid_argument);
+  EXPECT_THROW(checkLoopTiming(s, std::nan(""), "s.yaml"), std::invalid_argument);
+  // The shipped scenarios run on the shipped models' 1 ms step.
+  for (const char* name : {"arm4_push", "arm4_reach", "balance", "door_heavy", "door_light",
+                           "drive", "lift", "push", "reach"})
+    EXPECT_NO_THROW(checkLoopTiming(readScenario(loadYamlFile(scenarioPath(name)).root()), 0.001,
+                                    scenarioPath(name)))
+        << name;
+}
+
+// A scenario file with several errors reports them all at once: the misspelled key first (with
+// its suggestion), then the rest in file order.
+TEST(Scenario, EveryErrorOfAScenarioIsReported) {
+  const std::string text =
+      "name: t\n"
+      "task: balance\n"
+      "durration: 1.0\n"
+      "loop: {mpc_period: \"0.005\", mpc_latency: 0.0, log_period: 0.01, fall_tilt_deg: 120,\n"
+      "       offset_observer_gain: 0.0, settle_time: 0.0}\n";
+  EXPECT_EQ(errorOf(text),
+            "s.yaml:3: durration: unknown key (did you mean 'duration'?)\n"
+            "s.yaml:4: loop.mpc_period: expected a number, got the quoted string \"0.005\"\n"
+            "s.yaml:4: loop.fall_tilt_deg: must be in (0, 90], got 120\n"
+            "s.yaml: duration: missing key");
+}
+
 }  // namespace
 }  // namespace aimpc::config
