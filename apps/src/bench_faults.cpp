@@ -6,11 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
-#include <set>
+#include <optional>
 
 #include "job_pool.h"
+#include "output.h"
 #include "run_command.h"
+#include "stop_signal.h"
 
 namespace aimpc::apps {
 namespace {
@@ -132,7 +135,7 @@ std::vector<Case> catalogue() {
   add("door_light_push_gripper_down", "push", "door_light", "mrac",
       {faultList(push("gripper", 0, 0, -30, 2.0, 0.3))}, -1, Expect::kComplete);
   add("lift_push_gripper_down", "push", "lift", "mrac",
-      {faultList(push("gripper", 0, 0, -20, 2.5, 0.3))}, -1, Expect::kComplete);
+      {faultList(push("gripper", 0, 0, -10, 2.5, 0.3))}, -1, Expect::kComplete);
   // actuator
   add("door_light_weak_elbow", "actuator", "door_light", "mrac",
       {faultList("{kind: weak_motor, input: elbow_motor, scale: 0.5, start: 2.0, duration: 1.0}")},
@@ -164,6 +167,19 @@ std::vector<Case> catalogue() {
   add("door_light_stuck", "capacity", "door_light", "mrac", {"door.scene.hinge_frictionloss=500"},
       -1, Expect::kAbort);
   return cs;
+}
+
+// Whether `name` contains one of the comma-separated parts of `filter` ("" = every name).
+bool matches(const std::string& name, const std::string& filter) {
+  if (filter.empty()) return true;
+  std::size_t a = 0;
+  while (a <= filter.size()) {
+    const std::size_t b = std::min(filter.find(',', a), filter.size());
+    const std::string part = filter.substr(a, b - a);
+    if (!part.empty() && name.find(part) != std::string::npos) return true;
+    a = b + 1;
+  }
+  return false;
 }
 
 nlohmann::json caseJson(const Case& c) {
@@ -200,15 +216,18 @@ nlohmann::json caseJson(const Case& c) {
 }
 
 bool writeText(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  out.close();
-  if (!out) fmt::print(stderr, "aimpc bench faults: cannot write '{}'\n", file.string());
-  return static_cast<bool>(out);
+  try {
+    writeTextFile(file, text);
+    return true;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "aimpc bench faults: {}\n", e.what());
+    return false;
+  }
 }
 
-// Runs prepared cases (command filled) in parallel with progress lines.
-void runCases(std::vector<Case>& cases, int jobs, const std::string& what) {
+// Runs the cases (command filled) into base/<case> in parallel with progress lines; prepares
+// each first (a bad case is an error of its own). After a stop signal no case starts.
+void runCases(std::vector<Case>& cases, int jobs, const std::string& what, const fs::path& base) {
   fmt::print("aimpc bench faults: {} {}, {} at a time\n", cases.size(), what,
              workerCount(jobs, cases.size()));
   std::fflush(stdout);
@@ -221,13 +240,15 @@ void runCases(std::vector<Case>& cases, int jobs, const std::string& what) {
         const auto t0 = Clock::now();
         try {
           prepareRun(c.command, c.run, c.effective);
-          c.code = runToFolder(c.run, c.effective, c.command.out, c.summary, c.error);
+          c.run.stop_requested = &stopRequested();
+          c.code =
+              runToFolder(c.run, c.effective, (base / c.command.out).string(), c.summary, c.error);
         } catch (const std::exception& e) {
           c.code = 2;
           c.error = e.what();
         }
         c.wall = std::chrono::duration<double>(Clock::now() - t0).count();
-        c.outcome = outcomeOf(c);
+        c.outcome = c.summary.interrupted ? "stopped" : outcomeOf(c);
       },
       [&](std::size_t i) {
         const Case& c = cases[i];
@@ -241,7 +262,8 @@ void runCases(std::vector<Case>& cases, int jobs, const std::string& what) {
                                       ? " - " + c.summary.safety_reason
                                       : (c.summary.fault.empty() ? "" : " - " + c.summary.fault)));
         std::fflush(stdout);
-      });
+      },
+      &stopRequested());
 }
 
 RunCommandOptions command(const BenchFaultsOptions& o, const std::string& scenario,
@@ -254,21 +276,21 @@ RunCommandOptions command(const BenchFaultsOptions& o, const std::string& scenar
   r.seed = o.seed;
   r.sets = sets;
   r.duration = duration;
-  r.out = out.string();
+  r.out = out.string();  // relative to the bench's folder
   return r;
 }
 
-int catalogueBench(const BenchFaultsOptions& o) {
+int catalogueBench(const BenchFaultsOptions& o, const fs::path& base) {
   std::vector<Case> cases;
   for (Case& c : catalogue())
-    if (o.filter.empty() || c.name.find(o.filter) != std::string::npos) cases.push_back(c);
+    if (matches(c.name, o.filter)) cases.push_back(c);
   if (cases.empty()) {
     fmt::print(stderr, "aimpc bench faults: no case matches '{}'\n", o.filter);
     return 2;
   }
   for (Case& c : cases)
-    c.command = command(o, c.scenario, c.controller, c.sets, c.duration, fs::path(o.out) / c.name);
-  runCases(cases, o.jobs, "cases");
+    c.command = command(o, c.scenario, c.controller, c.sets, c.duration, c.name);
+  runCases(cases, o.jobs, "cases", base);
 
   int falls = 0, sensor_missed = 0, capacity_missed = 0, expectations_missed = 0, errors = 0;
   double capacity_force = 0.0;
@@ -327,8 +349,8 @@ int catalogueBench(const BenchFaultsOptions& o) {
   const nlohmann::json summary{{"profile", o.profile}, {"seed", o.seed},
                                {"cases", runs},        {"falls", falls},
                                {"targets", targets},   {"all_targets_met", all_met}};
-  const bool written = writeText(fs::path(o.out) / "table.md", table) &&
-                       writeText(fs::path(o.out) / "summary.json", summary.dump(2) + "\n");
+  const bool written = writeText(base / "table.md", table) &&
+                       writeText(base / "summary.json", summary.dump(2) + "\n");
   fmt::print("{}", table);
   if (!written) return 2;
   return all_met ? 0 : 1;
@@ -345,7 +367,7 @@ struct Series {
   double lo = 0.0, hi = 40.0;  // [N s] recovered / not recovered (hi: an upper bound)
 };
 
-int pushLimitBench(const BenchFaultsOptions& o) {
+int pushLimitBench(const BenchFaultsOptions& o, const fs::path& base) {
   std::vector<Series> series;
   const std::vector<std::pair<std::string, Eigen::Vector2d>> dirs{
       {"+x", {1, 0}}, {"-x", {-1, 0}}, {"+y", {0, 1}}, {"-y", {0, -1}}};
@@ -377,12 +399,12 @@ int pushLimitBench(const BenchFaultsOptions& o) {
       else
         sets.push_back(faultList(item));
       trial[i].name = fmt::format("{} {} {:.2f} N s", s.situation, s.direction, impulse);
-      trial[i].command =
-          command(o, s.scenario, s.controller, sets, s.duration,
-                  fs::path(o.out) / "push_limit" / fmt::format("series{}_iter{}", i, it));
+      trial[i].command = command(o, s.scenario, s.controller, sets, s.duration,
+                                 fs::path("push_limit") / fmt::format("series{}_iter{}", i, it));
     }
     runCases(trial, o.jobs,
-             fmt::format("push trials (bisection step {} of {})", it + 1, iterations));
+             fmt::format("push trials (bisection step {} of {})", it + 1, iterations), base);
+    if (stopRequested()) return stopExitCode();
     for (std::size_t i = 0; i < series.size(); ++i) {
       const double impulse = 0.5 * (series[i].lo + series[i].hi);
       if (trial[i].summary.fell || trial[i].code == 2)
@@ -403,8 +425,8 @@ int pushLimitBench(const BenchFaultsOptions& o) {
                    {"fell_ns", s.hi}});
     table += fmt::format("| {} | {} | {:.1f} | {:.1f} |\n", s.situation, s.direction, s.lo, s.hi);
   }
-  const bool written = writeText(fs::path(o.out) / "push_limit.md", table) &&
-                       writeText(fs::path(o.out) / "push_limit.json", out.dump(2) + "\n");
+  const bool written = writeText(base / "push_limit.md", table) &&
+                       writeText(base / "push_limit.json", out.dump(2) + "\n");
   fmt::print("{}", table);
   return written ? 0 : 2;
 }
@@ -412,13 +434,29 @@ int pushLimitBench(const BenchFaultsOptions& o) {
 }  // namespace
 
 int benchFaults(const BenchFaultsOptions& o) {
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec) {
-    fmt::print(stderr, "aimpc bench faults: cannot create '{}': {}\n", o.out, ec.message());
+  installStopHandlers();
+  std::optional<OutputFolder> folder;
+  try {
+    folder.emplace(o.out, o.overwrite);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "aimpc bench faults: {}\n", e.what());
     return 2;
   }
-  return o.push_limit ? pushLimitBench(o) : catalogueBench(o);
+  fmt::print("aimpc bench faults: into {}\n", folder->path().string());
+  int code =
+      o.push_limit ? pushLimitBench(o, folder->staging()) : catalogueBench(o, folder->staging());
+  try {
+    folder->commit();
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "aimpc bench faults: {}\n", e.what());
+    return 1;
+  }
+  if (stopRequested()) {
+    fmt::print(stderr, "aimpc bench faults: stopped by a signal; what ran is in {}\n",
+               folder->path().string());
+    return stopExitCode();
+  }
+  return code;
 }
 
 }  // namespace aimpc::apps

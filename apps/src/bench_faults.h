@@ -14,8 +14,10 @@
 // the MPC, during the light door with the MPC, standing with the fallback LQR alone) the largest
 // 0.1 s push on the base [N s] the robot recovers from, by bisection (the search's falls are its
 // measurement, not catalogue falls), into push_limit.json and push_limit.md.
-// Writes DIR/<case>/ (as `aimpc run`), DIR/table.md, DIR/summary.json. Exit code: 0 every target
-// met, 1 a target missed, 2 bad input.
+// Writes DIR/<case>/ (as `aimpc run`), DIR/table.md, DIR/summary.json, through a staging folder
+// renamed into place at the end (apps/src/output.h); SIGINT/SIGTERM stop it (no case starts,
+// the running ones end at their next tick). Exit code: 0 every target met, 1 a target missed or
+// a write failed, 2 bad input, 130/143 stopped by a signal.
 #pragma once
 
 #include <string>
@@ -30,6 +32,7 @@ struct BenchFaultsOptions {
   std::string filter;              // run only cases whose name contains this ("" = all)
   double grasp_force_limit = 150;  // [N] the capacity cases' bound on the true grasp force
   bool push_limit = false;
+  bool overwrite = false;  // replace a non-empty `out` (else refused)
 };
 
 int benchFaults(const BenchFaultsOptions& options);

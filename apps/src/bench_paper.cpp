@@ -19,6 +19,7 @@
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
 #include "aimpc/sim/statistics.h"
+#include "job_pool.h"
 #include "output.h"
 #include "paper_targets.h"
 #include "run_command.h"
@@ -170,49 +171,40 @@ std::vector<Job> makeJobs(const BenchPaperOptions& o) {
 // Every job into base/<its folder> (messages name shown/<its folder>); after a stop signal no
 // job starts and the running ones end at their next tick.
 void runAll(std::vector<Job>& jobs, int requested, const fs::path& base, const fs::path& shown) {
-  const int workers = std::max(
-      1, std::min<int>(
-             requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency()),
-             static_cast<int>(jobs.size())));
-  fmt::print("aimpc bench paper: {} runs, {} at a time\n", jobs.size(), workers);
+  fmt::print("aimpc bench paper: {} runs, {} at a time\n", jobs.size(),
+             workerCount(requested, jobs.size()));
   std::fflush(stdout);
-  std::atomic<size_t> next{0};
-  std::mutex print;
   size_t done = 0;
   const auto start = Clock::now();
-  const auto work = [&]() {
-    for (size_t i = next++; i < jobs.size() && !stopRequested(); i = next++) {
-      Job& j = jobs[i];
-      const auto t0 = Clock::now();
-      j.run.stop_requested = &stopRequested();
-      j.code = runToFolder(j.run, j.effective, (base / j.command.out).string(), j.summary, j.error,
-                           (shown / j.command.out).string());
-      j.wall = std::chrono::duration<double>(Clock::now() - t0).count();
-      const std::lock_guard<std::mutex> lock(print);
-      ++done;
-      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-      const double left = elapsed / done * (jobs.size() - done);
-      const sim::RunSummary& s = j.summary;
-      const std::string metric =
-          isDoor(j) ? fmt::format("door RMSE {:.2f} deg, final {:.2f} deg",
-                                  s.door_rmse_estimated_deg, s.door_final_error_estimated_deg)
-                    : fmt::format("height RMSE {:.1f} mm, final {:.1f} mm", 1e3 * s.lift_rmse,
-                                  1e3 * s.lift_final_error);
-      fmt::print("[{:3}/{}] {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done, jobs.size(),
-                 j.command.out,
-                 j.code == 0   ? "success"
-                 : j.code == 2 ? "ERROR"
-                               : (s.interrupted ? "STOPPED" : "FAILED"),
-                 metric, j.wall, left,
-                 j.code == 2 ? " - " + j.error : (s.fault.empty() ? "" : " - " + s.fault));
-      std::fflush(stdout);
-    }
+  const auto work = [&](size_t i) {
+    Job& j = jobs[i];
+    const auto t0 = Clock::now();
+    j.run.stop_requested = &stopRequested();
+    j.code = runToFolder(j.run, j.effective, (base / j.command.out).string(), j.summary, j.error,
+                         (shown / j.command.out).string());
+    j.wall = std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w)
-    pool.emplace_back(work);
-  for (std::thread& t : pool)
-    t.join();
+  const auto report = [&](size_t i) {
+    const Job& j = jobs[i];
+    ++done;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    const double left = elapsed / done * (jobs.size() - done);
+    const sim::RunSummary& s = j.summary;
+    const std::string metric =
+        isDoor(j) ? fmt::format("door RMSE {:.2f} deg, final {:.2f} deg", s.door_rmse_estimated_deg,
+                                s.door_final_error_estimated_deg)
+                  : fmt::format("height RMSE {:.1f} mm, final {:.1f} mm", 1e3 * s.lift_rmse,
+                                1e3 * s.lift_final_error);
+    fmt::print("[{:3}/{}] {}: {} ({}), {:.1f} s; about {:.0f} s left{}\n", done, jobs.size(),
+               j.command.out,
+               j.code == 0   ? "success"
+               : j.code == 2 ? "ERROR"
+                             : (s.interrupted ? "STOPPED" : "FAILED"),
+               metric, j.wall, left,
+               j.code == 2 ? " - " + j.error : (s.fault.empty() ? "" : " - " + s.fault));
+    std::fflush(stdout);
+  };
+  runParallel(jobs.size(), requested, work, report, &stopRequested());
 }
 
 // ---- tables ----

@@ -98,14 +98,16 @@ int main(int argc, char** argv) {
   bench_faults->add_option("--profile", faults.profile, "sim | hardware (default hardware)")
       ->check(CLI::IsMember({"sim", "hardware"}));
   bench_faults->add_option("--seed", faults.seed, "random seed of the sensor noise");
-  bench_faults->add_option("--cases", faults.filter,
-                           "run only the cases whose name contains this text");
+  bench_faults->add_option(
+      "--cases", faults.filter,
+      "run only the cases whose name contains one of these comma-separated texts");
   bench_faults
       ->add_option("--grasp-force-limit", faults.grasp_force_limit,
                    "[N] bound on the true grasp force of the beyond-capacity cases (default 150)")
       ->check(CLI::Range(1.0, 1e4));
   bench_faults->add_flag("--push-limit", faults.push_limit,
                          "search the largest recovered push per direction instead");
+  bench_faults->add_flag("--overwrite", faults.overwrite, "replace a non-empty --out folder");
 
   aimpc::apps::RunCommandOptions run;
   auto* run_cmd = app.add_subcommand("run", "Run one closed-loop scenario in MuJoCo");

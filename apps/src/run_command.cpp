@@ -68,10 +68,18 @@ void checkWorld(const sim::RunOptions& run, const std::string& scenario_file) {
   const Eigen::VectorXd x0 = control::initialState(*config.robot, config.task);
   sim::Scenario plain = scenario;
   plain.door_overrides = sim::DoorSceneParameters{};
+  double timestep = 0.0;
   try {
     const sim::World world(plain, run.profile, robot, *config.robot, x0, run.seed);
+    timestep = world.timestep();
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("{}: {}", source, e.what()));
+  }
+  config::checkLoopTiming(run.scenario, timestep, scenario_file);
+  try {
+    const sim::FaultInjector faults(run.scenario.faults, *config.robot, run.seed);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{}: {}", scenario_file, e.what()));
   }
   if (scenario.task != sim::TaskType::kDoor) return;
   try {
@@ -202,15 +210,15 @@ int runCommand(const RunCommandOptions& o) {
   } catch (const WriteError& e) {
     error += (error.empty() ? "" : "; ") + std::string(e.what());
   }
-  fmt::print("{}: {} (max tilt {:.2f} deg, MPC p50 {:.3f} ms, real-time factor {:.2f}){}\n",
-             run.scenario.name,
-             summary.succeeded() && error.empty()
-                 ? "success"
-                 : (summary.interrupted ? "INTERRUPTED"
-                                        : (summary.safety_aborted ? "ABORTED" : "FAILED")),
-             summary.max_tilt_deg, summary.solve_ms_p50, summary.real_time_factor,
-             (summary.fault.empty() ? "" : " - " + summary.fault) +
-                 (summary.safety_aborted ? " - safety: " + summary.safety_reason : ""));
+  fmt::print(
+      "{}: {} (max tilt {:.2f} deg, MPC p50 {:.3f} ms, real-time factor {:.2f}){}\n",
+      run.scenario.name,
+      summary.succeeded() && error.empty()
+          ? "success"
+          : (summary.interrupted ? "INTERRUPTED" : (summary.safety_aborted ? "ABORTED" : "FAILED")),
+      summary.max_tilt_deg, summary.solve_ms_p50, summary.real_time_factor,
+      (summary.fault.empty() ? "" : " - " + summary.fault) +
+          (summary.safety_aborted ? " - safety: " + summary.safety_reason : ""));
   std::fflush(stdout);
   if (!error.empty()) {
     fmt::print(stderr, "aimpc run: {}\n", error);

@@ -60,6 +60,9 @@ control::SafetySettings readSafety(const YamlNode& node, std::string_view key) {
       n.numberOr("max_tilt_rate_deg_s", s.max_tilt_rate_deg_s, Range{0.0, 1e4, false, true});
   s.max_force = n.numberOr("max_force", s.max_force, Range{0.0, 1e4, false, true});
   s.force_time = n.numberOr("force_time", s.force_time, Range{0.0, 60.0, false, true});
+  s.max_force_peak = n.numberOr("max_force_peak", s.max_force_peak, Range{0.0, 1e4, false, true});
+  s.force_peak_time =
+      n.numberOr("force_peak_time", s.force_peak_time, Range{0.0, 60.0, false, true});
   s.max_saturation_time =
       n.numberOr("max_saturation_time", s.max_saturation_time, Range{0.0, 60.0, false, true});
   s.max_gated_time = n.numberOr("max_gated_time", s.max_gated_time, Range{0.0, 60.0, false, true});

@@ -98,6 +98,7 @@ FallbackBalancer::FallbackBalancer(const model::RobotModel& model, const Eigen::
   res_.resize(nv);
   res_eps_.resize(nv);
   step_.resize(nv);
+  offset_ = Eigen::VectorXd::Zero(nv);
   equilibrium();
   if (!x_hold_.allFinite() || !u_hold_.allFinite())
     throw std::invalid_argument("FallbackBalancer: no equilibrium found at the start pose");
@@ -119,12 +120,14 @@ FallbackBalancer::FallbackBalancer(const model::RobotModel& model, const Eigen::
 void FallbackBalancer::residual(const Eigen::VectorXd& q, Eigen::VectorXd& out) {
   out.noalias() = model::actuationMatrix(model_, data_, q) * u_hold_;
   out -= model::gravityForces(model_, data_, q);
+  out += offset_;
 }
 
 void FallbackBalancer::equilibrium() {
   const int nv = model_.nv(), nu = model_.nu();
   if (!square_) {
     u_hold_.noalias() = actuation_pinv_ * model::gravityForces(model_, data_, x_hold_.head(nv));
+    u_hold_.noalias() -= actuation_pinv_ * offset_;
     return;
   }
   const bool tilt = model_.hasOmniwheels();
@@ -156,9 +159,13 @@ void FallbackBalancer::equilibrium() {
   }
 }
 
-void FallbackBalancer::engage(const Eigen::VectorXd& x) {
+void FallbackBalancer::engage(const Eigen::VectorXd& x, const Eigen::VectorXd& offset) {
   const int nv = model_.nv();
   if (x.size() != x_hold_.size() || !x.allFinite()) return;  // keep the previous hold
+  if (offset.size() == nv && offset.allFinite())
+    offset_ = offset;
+  else
+    offset_.setZero();
   x_hold_ = x;
   x_hold_.tail(nv).setZero();
   equilibrium();

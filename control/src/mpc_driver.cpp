@@ -68,6 +68,7 @@ MpcStatistics MpcDriver::statistics() const {
     s.updates = thread_->updates();
     s.failures = thread_->failures();
     s.overruns = thread_->overruns();
+    s.not_started = thread_->skipped();
     s.solve_ms_p50 = thread_->solveTimePercentile(0.5);
     s.solve_ms_p99 = thread_->solveTimePercentile(0.99);
     s.solve_ms_max = thread_->maxSolveTime();

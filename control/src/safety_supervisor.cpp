@@ -23,6 +23,8 @@ const char* toString(SafetyTrigger trigger) {
       return "tilt_rate";
     case SafetyTrigger::kForce:
       return "force";
+    case SafetyTrigger::kForcePeak:
+      return "force_peak";
     case SafetyTrigger::kSaturation:
       return "saturation";
     case SafetyTrigger::kDoorInnovation:
@@ -64,6 +66,8 @@ SafetySupervisor::SafetySupervisor(const SafetySettings& s, double dt) : s_(s), 
   positive(s.max_tilt_rate_deg_s, "max_tilt_rate_deg_s");
   positive(s.max_force, "max_force");
   positive(s.force_time, "force_time");
+  positive(s.max_force_peak, "max_force_peak");
+  positive(s.force_peak_time, "force_peak_time");
   positive(s.max_saturation_time, "max_saturation_time");
   positive(s.max_gated_time, "max_gated_time");
   positive(s.max_tracking_error, "max_tracking_error");
@@ -135,6 +139,8 @@ SafetyAction SafetySupervisor::step(const SafetyInputs& in) {
         s_.max_tilt_rate_deg_s, 0, SafetyAction::kAbort);
   check(SafetyTrigger::kForce, in.force > s_.max_force, in.force, s_.max_force,
         ticks(s_.force_time), SafetyAction::kAbort);
+  check(SafetyTrigger::kForcePeak, in.force > s_.max_force_peak, in.force, s_.max_force_peak,
+        ticks(s_.force_peak_time), SafetyAction::kAbort);
   check(SafetyTrigger::kSaturation, in.saturated, kInRow, s_.max_saturation_time,
         ticks(s_.max_saturation_time), SafetyAction::kAbort);
   check(SafetyTrigger::kDoorInnovation, in.door_gated, kInRow, s_.max_gated_time,

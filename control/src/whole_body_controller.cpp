@@ -342,7 +342,7 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   if (action >= SafetyAction::kAbort && !modes_.aborted()) modes_.abort();
   diag_.fallback = false;
   if (action == SafetyAction::kFallback && fallback_) {
-    if (!fallback_engaged_) fallback_->engage(x);
+    if (!fallback_engaged_) fallback_->engage(x, offset_);
     fallback_engaged_ = true;
     fallback_failed_ = !fallback_->control(x, u);
     diag_.fallback = true;

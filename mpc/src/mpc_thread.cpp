@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace aimpc::mpc {
 
@@ -31,6 +32,7 @@ MpcThread::~MpcThread() {
 void MpcThread::postObservation(double t, ocp::ConstVectorRef x) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (fresh_) skipped_.fetch_add(1);
     obs_t_ = t;
     obs_x_ = x;
     fresh_ = true;
@@ -41,6 +43,7 @@ void MpcThread::postObservation(double t, ocp::ConstVectorRef x) {
 void MpcThread::postObservation(double t, ocp::ConstVectorRef x, ocp::ConstVectorRef params) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (fresh_) skipped_.fetch_add(1);
     obs_t_ = t;
     obs_x_ = x;
     obs_params_ = params;
@@ -63,9 +66,9 @@ double MpcThread::solveTimePercentile(double p) const {
   if (total == 0) return 0.0;
   const double target = p * total;
   long seen = 0;
-  for (size_t i = 0; i < histogram_.size(); ++i) {
+  for (size_t i = 0; i + 1 < histogram_.size(); ++i) {
     seen += histogram_[i];
-    if (seen >= target) return (i + 0.5) * 0.01;
+    if (seen >= target) return std::min(1e-3 * std::pow(1.01, i + 0.5), max_solve_ms_);
   }
   return max_solve_ms_;
 }
@@ -108,7 +111,8 @@ void MpcThread::loop() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const double ms = 1e3 * seconds;
-      ++histogram_[std::min<size_t>(histogram_.size() - 1, static_cast<size_t>(ms * 100.0))];
+      const double bin = ms > 1e-3 ? std::floor(std::log(ms / 1e-3) / std::log(1.01)) : 0.0;
+      ++histogram_[static_cast<size_t>(std::min<double>(kBins - 1, bin))];
       max_solve_ms_ = std::max(max_solve_ms_, ms);
       updates_.fetch_add(1);
     }

@@ -157,6 +157,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   r.mpc_updates = st.updates;
   r.mpc_failures = st.failures;
   r.mpc_restarts = st.restarts;
+  r.mpc_not_started = st.not_started;
   r.overruns = st.overruns;
   if (o.realtime) {
     r.solve_ms_p50 = st.solve_ms_p50;

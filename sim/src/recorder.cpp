@@ -102,6 +102,7 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
   j["mpc_failures"] = r.mpc_failures;
   j["mpc_restarts"] = r.mpc_restarts;
   j["overruns"] = r.overruns;
+  j["mpc_updates_not_started"] = r.mpc_not_started;
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
   j["real_time_factor"] = r.real_time_factor;

@@ -80,10 +80,21 @@ void World::addPayload() {
   mjModel* m = model_.get();
   const int gb = gripper_body_, gs = grasp_site_;
   const double m0 = m->body_mass[gb], m1 = m0 + scenario_.payload_mass;
+  gripper_mass_ = m0;
+  for (int i = 0; i < 3; ++i)
+    gripper_ipos_[i] = m->body_ipos[3 * gb + i];
   for (int i = 0; i < 3; ++i)
     m->body_ipos[3 * gb + i] =
         (m0 * m->body_ipos[3 * gb + i] + scenario_.payload_mass * m->site_pos[3 * gs + i]) / m1;
   m->body_mass[gb] = m1;
+}
+
+void World::removePayload() {
+  mjModel* m = model_.get();
+  const int gb = gripper_body_;
+  m->body_mass[gb] = gripper_mass_;
+  for (int i = 0; i < 3; ++i)
+    m->body_ipos[3 * gb + i] = gripper_ipos_[i];
 }
 
 void World::setGrasp(bool on) {
@@ -92,6 +103,11 @@ void World::setGrasp(bool on) {
   if (on && payload_pending_) {
     addPayload();
     payload_pending_ = false;
+    payload_held_ = true;
+  }
+  if (!on && payload_held_) {  // a released payload is let go of
+    removePayload();
+    payload_held_ = false;
   }
   if (grasp_eq_ < 0) return;
   if (!on) {

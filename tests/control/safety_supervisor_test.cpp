@@ -48,9 +48,11 @@ TEST(SafetySupervisor, TimeLimitedTriggersActAfterTheirTimeAndNotBefore) {
     SafetyAction action;
   };
   const Case cases[] = {
-      {"force", [](SafetyInputs& in) { in.force = 81.0; }, 0.3, SafetyTrigger::kForce,
+      {"force", [](SafetyInputs& in) { in.force = 55.0; }, 0.3, SafetyTrigger::kForce,
        SafetyAction::kAbort},
-      {"saturation", [](SafetyInputs& in) { in.saturated = true; }, 1.0, SafetyTrigger::kSaturation,
+      {"force peak", [](SafetyInputs& in) { in.force = 75.0; }, 0.02, SafetyTrigger::kForcePeak,
+       SafetyAction::kAbort},
+      {"saturation", [](SafetyInputs& in) { in.saturated = true; }, 0.1, SafetyTrigger::kSaturation,
        SafetyAction::kAbort},
       {"door gated", [](SafetyInputs& in) { in.door_gated = true; }, 0.2,
        SafetyTrigger::kDoorInnovation, SafetyAction::kAbort},
@@ -79,7 +81,7 @@ TEST(SafetySupervisor, TimeLimitedTriggersActAfterTheirTimeAndNotBefore) {
 TEST(SafetySupervisor, AShortConditionResetsItsCount) {
   SafetySupervisor s({}, kDt);
   SafetyInputs over, clear;
-  over.force = 100.0;
+  over.force = 60.0;  // over max_force, under max_force_peak
   double t = 0.0;
   for (int i = 0; i < 5; ++i) {  // 5 x (0.29 s over, 1 tick clear): never 0.3 s in a row
     EXPECT_EQ(run(s, over, 290, t), SafetyAction::kNone);

@@ -11,7 +11,8 @@
 // Also the `safety:` section: the supervisor's limits (control/safety_supervisor.h), each key
 // optional with its default: enabled, max_policy_age [s], max_failed_updates, max_bad_reading_time
 // [s], max_tilt_deg [deg], max_tilt_rate_deg_s [deg/s], max_force [N], force_time [s],
-// max_saturation_time [s], max_gated_time [s], max_tracking_error [m], tracking_time [s].
+// max_force_peak [N], force_peak_time [s], max_saturation_time [s], max_gated_time [s],
+// max_tracking_error [m], tracking_time [s].
 #pragma once
 
 #include <vector>

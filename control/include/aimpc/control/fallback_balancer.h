@@ -33,7 +33,7 @@ namespace aimpc::control {
 struct FallbackSettings {
   // State weights of Q per dof kind: position [1/m^2 or 1/rad^2] and velocity [s^2/m^2 or
   // s^2/rad^2].
-  double ball_position = 10.0, ball_velocity = 5.0;
+  double ball_position = 100.0, ball_velocity = 40.0;
   double base_angle = 200.0, base_rate = 10.0;  // pitch and roll
   double yaw = 1.0, yaw_rate = 1.0;
   double joint_position = 100.0, joint_velocity = 5.0;  // arm joints
@@ -48,8 +48,10 @@ class FallbackBalancer {
   FallbackBalancer(const model::RobotModel& model, const Eigen::VectorXd& x_start,
                    double control_period, const FallbackSettings& settings = {});
 
-  // Holds the state x from now on (see above).
-  void engage(const Eigen::VectorXd& x);
+  // Holds the state x from now on (see above). offset (size nv, or empty): a generalized force
+  // the planning model misses (the controller's model-offset estimate), included in the hold's
+  // equilibrium S^T u = g - offset.
+  void engage(const Eigen::VectorXd& x, const Eigen::VectorXd& offset = Eigen::VectorXd());
   // The inputs for the state x (size nu, limited). Returns false when x or the result is not
   // finite (u then zero).
   bool control(const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u) const;
@@ -72,7 +74,7 @@ class FallbackBalancer {
   model::RobotData data_;
   Eigen::MatrixXd a_d_, b_d_, q_, r_, p_, k_, actuation_pinv_, jac_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::VectorXd x_hold_, u_hold_, limits_, q_eq_, res_, res_eps_, step_;
+  Eigen::VectorXd x_hold_, u_hold_, limits_, q_eq_, res_, res_eps_, step_, offset_;
   bool square_ = false;
   mutable Eigen::VectorXd dx_;
 };

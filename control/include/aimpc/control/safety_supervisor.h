@@ -10,6 +10,8 @@
 //   base tilt |(pitch, roll)| of the estimate      max_tilt_deg [deg]              abort
 //   base tilt rate                                 max_tilt_rate_deg_s [deg/s]     abort
 //   |end-effector force estimate| over the limit   max_force [N] for force_time    abort
+//   ... far over it (a door at its stop)           max_force_peak [N] for
+//                                                  force_peak_time [s]             abort
 //   an input at its torque limit                   max_saturation_time [s]         abort
 //   door EKF measurements gated in a row           max_gated_time [s]              abort
 //   grasp-point tracking error over the limit      max_tracking_error [m] for
@@ -41,9 +43,11 @@ struct SafetySettings {
   double max_bad_reading_time = 0.25;  // [s] unusable readings in a row
   double max_tilt_deg = 27.0;          // [deg] (the metrics' fall is at 30 deg)
   double max_tilt_rate_deg_s = 100.0;  // [deg/s]
-  double max_force = 80.0;             // [N] |force estimate at the grasp point|
+  double max_force = 50.0;             // [N] |force estimate at the grasp point|
   double force_time = 0.3;             // [s] over max_force in a row
-  double max_saturation_time = 1.0;    // [s] any input at its limit in a row
+  double max_force_peak = 70.0;        // [N] a force this large is an abort sooner:
+  double force_peak_time = 0.02;       // [s] over max_force_peak in a row
+  double max_saturation_time = 0.1;    // [s] any input at its limit in a row
   double max_gated_time = 0.2;         // [s] door EKF measurements gated in a row
   double max_tracking_error = 0.15;    // [m] |grasp point - its reference| while tracked
   double tracking_time = 0.5;          // [s] over max_tracking_error in a row
@@ -57,12 +61,13 @@ enum class SafetyTrigger {
   kTilt,
   kTiltRate,
   kForce,
+  kForcePeak,
   kSaturation,
   kDoorInnovation,
   kTrackingError,
   kFallbackFailed,
 };
-inline constexpr int kSafetyTriggerCount = 11;
+inline constexpr int kSafetyTriggerCount = 12;
 const char* toString(SafetyTrigger trigger);
 
 enum class SafetyAction { kNone, kHold, kAbort, kFallback, kStop };

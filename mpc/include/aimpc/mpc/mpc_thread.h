@@ -1,8 +1,9 @@
 // Real-time runner: the MPC in its own thread. The control loop posts observations (t, x) and
 // reference changes without blocking on the solver, and reads the newest policy lock-free
 // (policy_exchange.h). The thread solves for the newest observation as soon as it is free;
-// observations that arrive while it solves replace each other (only the newest is used).
-// An update that takes longer than `period` counts as an overrun.
+// observations that arrive while it solves replace each other (only the newest is used): each
+// replaced one is an update that never started (skipped()). An update that takes longer than
+// `period` counts as an overrun.
 #pragma once
 
 #include <atomic>
@@ -40,8 +41,11 @@ class MpcThread {
   long updates() const { return updates_.load(); }
   long failures() const { return failures_.load(); }
   long overruns() const { return overruns_.load(); }
-  // Solve-time percentile [ms] (p in [0, 1]) from a 10 us histogram up to 50 ms; call after the
-  // runner is idle (e.g. after the run).
+  // Observations replaced before the thread took them: updates that never started.
+  long skipped() const { return skipped_.load(); }
+  // Solve-time percentile [ms] (p in [0, 1]) from a histogram of logarithmic bins 1 % wide
+  // (1 us to over 400 s; beyond: the largest time), so within 1 % of the sample's; call after
+  // the runner is idle (e.g. after the run).
   double solveTimePercentile(double p) const;
   double maxSolveTime() const { return max_solve_ms_; }
   // Blocks until at least n updates finished (for start-up and tests).
@@ -60,8 +64,9 @@ class MpcThread {
   ParameterSetter setter_;
   bool params_fresh_ = false;
   ocp::Reference pending_ref_, ref_;
-  std::atomic<long> updates_{0}, failures_{0}, overruns_{0};
-  std::vector<long> histogram_ = std::vector<long>(5001, 0);  // 10 us bins, last = overflow
+  std::atomic<long> updates_{0}, failures_{0}, overruns_{0}, skipped_{0};
+  static constexpr int kBins = 2000;  // 1.01^k us, last = overflow
+  std::vector<long> histogram_ = std::vector<long>(kBins, 0);
   double max_solve_ms_ = 0.0;
   std::thread thread_;
 };

@@ -6,7 +6,8 @@
 //             with the profile's noise;
 //   act():    the command's torques reach the motors after the profile's actuation latency; the
 //             gripper's close/open edge activates/deactivates the "grasp" connect equality
-//             (filled from the current poses) and, for a payload that is grasped, adds it;
+//             (filled from the current poses) and, for a payload that is grasped, adds it
+//             (and lets go of it on the open edge);
 //             on a door the gripper catches the handle only within kHandleCaptureRadius of it
 //             (graspMiss() says by how much it missed);
 //             a scenario's disturbance force acts at the grasp point;
@@ -87,6 +88,7 @@ class World {
 
  private:
   void addPayload();
+  void removePayload();  // back to the gripper's own mass and COM
   void setGrasp(bool on);
 
   const Scenario& scenario_;
@@ -100,7 +102,8 @@ class World {
   std::vector<Eigen::VectorXd> queue_;  // actuation latency: front = applied now
   int grasp_eq_ = -1, gripper_body_ = -1, grasp_site_ = -1, wrist_servo_ = -1, base_body_ = -1;
   Eigen::Vector3d base_push_ = Eigen::Vector3d::Zero(), gripper_push_ = Eigen::Vector3d::Zero();
-  bool door_ = false, grasped_ = false, payload_pending_ = false;
+  bool door_ = false, grasped_ = false, payload_pending_ = false, payload_held_ = false;
+  double gripper_mass_ = 0.0, gripper_ipos_[3] = {0.0, 0.0, 0.0};
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
   std::string grasp_miss_;
 };
