@@ -134,8 +134,9 @@ std::vector<Case> catalogue() {
       {faultList(push("base", 0, 40, 0, 2.0, 0.1))}, -1, Expect::kComplete);
   add("door_light_push_gripper_down", "push", "door_light", "mrac",
       {faultList(push("gripper", 0, 0, -30, 2.0, 0.3))}, -1, Expect::kComplete);
+  // the lift works near the shoulder's torque limit: pushing its gripper down saturates it
   add("lift_push_gripper_down", "push", "lift", "mrac",
-      {faultList(push("gripper", 0, 0, -10, 2.5, 0.3))}, -1, Expect::kComplete);
+      {faultList(push("gripper", 0, 0, -10, 2.5, 0.3))}, -1, Expect::kSurvive);
   // actuator
   add("door_light_weak_elbow", "actuator", "door_light", "mrac",
       {faultList("{kind: weak_motor, input: elbow_motor, scale: 0.5, start: 2.0, duration: 1.0}")},
@@ -364,7 +365,7 @@ struct Series {
   std::vector<std::string> base_sets;  // e.g. a forced fallback
   double start = 1.0, duration = 3.0;  // push start [s] task time, run's task duration
   Eigen::Vector2d dir = Eigen::Vector2d::UnitX();
-  double lo = 0.0, hi = 40.0;  // [N s] recovered / not recovered (hi: an upper bound)
+  double lo = 0.0, hi = 80.0;  // [N s] recovered / not recovered (hi: an upper bound)
 };
 
 int pushLimitBench(const BenchFaultsOptions& o, const fs::path& base) {
@@ -385,7 +386,7 @@ int pushLimitBench(const BenchFaultsOptions& o, const fs::path& base) {
                       3.0,
                       d});
   }
-  const int iterations = 6;  // 40 N s / 2^6: 0.6 N s resolution
+  const int iterations = 7;  // 80 N s / 2^7: 0.6 N s resolution
   for (int it = 0; it < iterations; ++it) {
     std::vector<Case> trial(series.size());
     for (std::size_t i = 0; i < series.size(); ++i) {
@@ -407,22 +408,24 @@ int pushLimitBench(const BenchFaultsOptions& o, const fs::path& base) {
     if (stopRequested()) return stopExitCode();
     for (std::size_t i = 0; i < series.size(); ++i) {
       const double impulse = 0.5 * (series[i].lo + series[i].hi);
-      if (trial[i].summary.fell || trial[i].code == 2)
+      const sim::RunSummary& r = trial[i].summary;
+      if (r.fell || r.frame_contact || trial[i].code == 2)
         series[i].hi = impulse;
       else
-        series[i].lo = impulse;  // recovered (completed or aborted safely)
+        series[i].lo = impulse;  // recovered: completed, or aborted safely
     }
   }
   nlohmann::json out = nlohmann::json::array();
   std::string table =
       "# Push limit\n\nThe largest 0.1 s push on the base's centre of mass the robot recovers "
-      "from (no fall), by bisection over [0, 40] N s; the next trial fell.\n\n| situation | "
-      "direction | recovered [N s] | fell at [N s] |\n|---|---|---|---|\n";
+      "from (no fall, no frame contact; an abort counts as recovered), by bisection over [0, 80] "
+      "N s; the next trial did not recover (80: the search's bound).\n\n| situation | "
+      "direction | recovered [N s] | not recovered at [N s] |\n|---|---|---|---|\n";
   for (const Series& s : series) {
     out.push_back({{"situation", s.situation},
                    {"direction", s.direction},
                    {"recovered_ns", s.lo},
-                   {"fell_ns", s.hi}});
+                   {"not_recovered_ns", s.hi}});
     table += fmt::format("| {} | {} | {:.1f} | {:.1f} |\n", s.situation, s.direction, s.lo, s.hi);
   }
   const bool written = writeText(base / "push_limit.md", table) &&

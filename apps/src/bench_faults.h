@@ -12,8 +12,9 @@
 // grasp_force_limit; every case's own expectation (completed, aborted, or either).
 // With push_limit, instead: for each direction (+x, -x, +y, -y) and situation (standing with
 // the MPC, during the light door with the MPC, standing with the fallback LQR alone) the largest
-// 0.1 s push on the base [N s] the robot recovers from, by bisection (the search's falls are its
-// measurement, not catalogue falls), into push_limit.json and push_limit.md.
+// 0.1 s push on the base [N s] the robot recovers from (no fall, no frame contact; a safe abort
+// counts as recovered), by bisection over [0, 80] N s (the search's falls are its measurement,
+// not catalogue falls), into push_limit.json and push_limit.md.
 // Writes DIR/<case>/ (as `aimpc run`), DIR/table.md, DIR/summary.json, through a staging folder
 // renamed into place at the end (apps/src/output.h); SIGINT/SIGTERM stop it (no case starts,
 // the running ones end at their next tick). Exit code: 0 every target met, 1 a target missed or

@@ -105,7 +105,9 @@ void paperOrdering(const Lookup& find, const std::string& p, std::vector<Target>
     if (std::string(door) == "door_heavy") {
       const double reached = largest(*pd, doorMaxAngle);
       out.push_back({fmt::format("door_heavy {} paper-like: PD short of 70 deg by >= 3 deg", p),
-                     reached <= 67.0, fmt::format("largest angle {:.2f} deg", reached)});
+                     allSucceeded(*pd) && reached <= 67.0,
+                     fmt::format("largest angle {:.2f} deg{}", reached,
+                                 allSucceeded(*pd) ? "" : " (a PD run failed)")});
     }
   }
   const Cell *pd = find("paper_like", "lift", "pd", p), *mi = find("paper_like", "lift", "miac", p),
@@ -115,7 +117,7 @@ void paperOrdering(const Lookup& find, const std::string& p, std::vector<Target>
   const double fa = std::max(largest(*mi, liftFinalAbs), largest(*mr, liftFinalAbs));
   out.push_back(
       {fmt::format("lift {} paper-like: PD sags >= 1 cm, MIAC and MRAC < 1 cm", p),
-       fp >= 0.01 && fa < 0.01,
+       allSucceeded(*pd) && allSucceeded(*mi) && allSucceeded(*mr) && fp >= 0.01 && fa < 0.01,
        fmt::format("PD smallest {:.1f} mm, adaptive largest {:.1f} mm", 1e3 * fp, 1e3 * fa)});
 }
 

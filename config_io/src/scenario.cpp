@@ -146,7 +146,7 @@ sim::Scenario readScenario(const YamlNode& node) {
       opt("hinge_damping", p.hinge_damping, inRange(0.0, 1e4));
       opt("hinge_frictionloss", p.hinge_frictionloss, inRange(0.0, 1e4));
       opt("hinge_stiffness", p.hinge_stiffness, inRange(0.0, 1e4));
-      opt("handle_radius", p.handle_radius, Range{0.0, 0.2, false, true});
+      opt("handle_radius", p.handle_radius, Range{0.0, 5.0, false, true});
       opt("handle_height", p.handle_height, inRange(0.3, 2.0));
       p.hinge_side = o.choiceOr("hinge_side", "left", {"left", "right"}) == "left" ? 1 : -1;
       p.yaw = o.numberOr("yaw_deg", 0.0, inRange(-60.0, 60.0)) * M_PI / 180.0;

@@ -75,6 +75,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
     r.sim_time = t;
     if (tilt > sc.fall_tilt_deg) {
       r.fell = true;
+      r.max_tilt_deg = std::max(r.max_tilt_deg, tilt);  // also for a fall while settling
       r.fault = fmt::format("fell over at t = {:.3f} s (tilt {:.1f} deg)", t, tilt);
     }
     if (step == steps || r.fell) break;

@@ -1,4 +1,4 @@
-aimpc_add_test(apps_cli_test SOURCES cli_test.cpp LIBS)
+aimpc_add_test(apps_cli_test SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_cli_test PRIVATE AIMPC_BINARY="$<TARGET_FILE:aimpc>"
                                                   AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
 add_dependencies(apps_cli_test aimpc)

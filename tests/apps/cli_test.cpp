@@ -2,6 +2,8 @@
 // message naming the key path and the file line; a good run writes its four files.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
@@ -338,6 +340,37 @@ TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
   const std::string effective =
       readFile(dir / "out" / "paperlike" / "lift_mrac_sim" / "effective_config.yaml");
   EXPECT_NE(effective.find("position_weight: 1000"), std::string::npos) << effective;
+}
+
+// A short `bench faults` (two cases, `sim`): a 100 ms IMU dropout standing is completed, the
+// 6 kg lift is aborted by the safety supervisor without a fall; summary.json has each case's
+// outcome and the targets, table.md the rows; a name that matches no case is exit 2.
+TEST(Cli, ShortBenchFaultsJudgesOutcomesAndTargets) {
+  const UniqueTempDir dir("cli_bench_faults");
+  const Result r = aimpc(
+      "bench faults --profile sim --jobs 2 --cases balance_imu_dropout,lift_6kg "
+      "--out " +
+      (dir / "out").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(readFile(dir / "out" / "summary.json"));
+  ASSERT_EQ(s["cases"].size(), 3u) << "dropout and dropout_hold, and the lift";
+  for (const auto& c : s["cases"]) {
+    const std::string name = c["name"];
+    EXPECT_EQ(c["outcome"], name == "lift_6kg" ? "aborted" : "completed") << name;
+    EXPECT_TRUE(c["expectation_met"].get<bool>()) << name;
+    if (name == "lift_6kg") {
+      EXPECT_TRUE(c["safety"]["aborted"].get<bool>());
+      EXPECT_FALSE(c["safety"]["events"].empty());
+      EXPECT_LE(c["grasp_force_max_n"].get<double>(), 150.0);
+    }
+  }
+  EXPECT_EQ(s["falls"], 0);
+  EXPECT_TRUE(s["all_targets_met"].get<bool>());
+  const std::string table = readFile(dir / "out" / "table.md");
+  EXPECT_NE(table.find("| lift_6kg | capacity | aborted | aborted |"), std::string::npos) << table;
+  const Result none = aimpc("bench faults --cases no_such_case --out " + (dir / "none").string());
+  EXPECT_EQ(none.code, 2) << none.output;
+  EXPECT_NE(none.output.find("no case matches"), std::string::npos) << none.output;
 }
 
 // `--set` changes a scenario key over the file (recorded in the effective configuration); a

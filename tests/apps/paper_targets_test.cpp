@@ -111,6 +111,20 @@ TEST(PaperTargets, AFallFailsItsTargetsAndIsNamed) {
   EXPECT_FALSE(named(t, "door_heavy sim: MIAC and MRAC RMSE < 2.5 deg").pass);  // small, but fell
 }
 
+// A PD run that failed at its start (a missed grasp: the door never moved) does not pass "PD
+// short of 70 deg" with its 0 deg.
+TEST(PaperTargets, AFailedRunDoesNotPassALagTargetWithItsZero) {
+  Cells c = passing();
+  RunMetrics missed = door(0.0, 0.0, 0.0);
+  missed.succeeded = false;
+  missed.failure = "FAULT";
+  c[cellKey("paper_like", "door_heavy", "pd", "sim")] = {missed};
+  const auto t = paperTargets(c, kProfiles, kScenarios);
+  const Target& lag = named(t, "door_heavy sim paper-like: PD short of 70 deg by >= 3 deg");
+  EXPECT_FALSE(lag.pass);
+  EXPECT_NE(lag.detail.find("a PD run failed"), std::string::npos) << lag.detail;
+}
+
 TEST(PaperTargets, MissingCellsListNoTarget) {
   Cells c;
   c[cellKey("ours", "lift", "mrac", "sim")] = {lift(0.004, 0.001)};

@@ -75,15 +75,18 @@ TEST(Scenario, HandleHeightOfTheSceneAndOfTheTask) {
   EXPECT_FALSE(nominal.door_overrides.handle_height.has_value());
   EXPECT_DOUBLE_EQ(control::graspTime(nominal), 0.0);
 
-  const YamlDocument set = loadYamlFile(
-      scenarioPath("door_light"),
-      {"door.handle_height=0.9", "door.approach_time=1.5", "door.scene.handle_height=0.92"});
+  const YamlDocument set =
+      loadYamlFile(scenarioPath("door_light"),
+                   {"door.handle_height=0.9", "door.approach_time=1.5",
+                    "door.scene.handle_height=0.92", "door.scene.handle_radius=0.8"});
   const sim::Scenario s = readScenario(set.root());
   EXPECT_DOUBLE_EQ(s.door_handle_height, 0.9);
   EXPECT_DOUBLE_EQ(s.door_approach_time, 1.5);
   ASSERT_TRUE(s.door_overrides.handle_height.has_value());
   EXPECT_DOUBLE_EQ(*s.door_overrides.handle_height, 0.92);
   EXPECT_DOUBLE_EQ(control::graspTime(s), 1.5);
+  ASSERT_TRUE(s.door_overrides.handle_radius.has_value()) << "a door's radius, 0.8 m";
+  EXPECT_DOUBLE_EQ(*s.door_overrides.handle_radius, 0.8);
 
   const auto error = [](const std::vector<std::string>& assignments) {
     try {

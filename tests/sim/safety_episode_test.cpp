@@ -105,5 +105,16 @@ TEST(SafetyEpisode, PushOnTheBaseIsRecoveredFrom) {
   EXPECT_GT(r.summary.max_tilt_deg, 1.0) << "the push tilted the robot";
 }
 
+// A robot that falls while settling reports the fall's tilt (not 0: the task metrics had not
+// started).
+TEST(SafetyEpisode, FallWhileSettlingReportsItsTilt) {
+  RunOptions o = options("balance", "none");
+  o.scenario.initial_pose["base_pitch"] = 0.6;  // 34 deg: beyond the 30 deg fall limit at once
+  const Outcome r = run(o);
+  EXPECT_TRUE(r.summary.fell);
+  EXPECT_LT(r.summary.sim_time, o.scenario.settle_time);
+  EXPECT_GT(r.summary.max_tilt_deg, 30.0);
+}
+
 }  // namespace
 }  // namespace aimpc::sim

@@ -49,7 +49,7 @@ struct RunSummary {
   std::string fault;         // "" or what ended the run early
   bool interrupted = false;  // ended by RunOptions::stop_requested (never a success)
   std::vector<std::string> sim_warnings;
-  double max_tilt_deg = 0.0;                                       // after the settle phase
+  double max_tilt_deg = 0.0;  // after the settle phase (and the fall's tilt, even while settling)
   double sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;  // [s], [s], sim / wall
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   long mpc_updates = 0, mpc_failures = 0, overruns = 0;

@@ -41,8 +41,9 @@ namespace aimpc::sim {
 void connectAtCurrentPose(mjModel* m, const mjData* d, int eq, int site);
 
 // [m] how far from the door handle (site door_handle) the grasp site may be when the gripper
-// closes and still catch it.
-inline constexpr double kHandleCaptureRadius = 0.03;
+// closes and still catch it (a gripper's reach around a bar handle; the paper-like setting, EE
+// weight 1e3, lets the gripper sag 4 cm while the robot settles).
+inline constexpr double kHandleCaptureRadius = 0.05;
 
 class World {
  public:
