@@ -3,6 +3,7 @@
 #include "aimpc/sim/episode.h"
 #include "aimpc/sim/recorder.h"
 #include "aimpc/sim/world.h"
+#include "shipped_scenario.h"
 
 #include <gtest/gtest.h>
 
@@ -28,15 +29,7 @@ namespace {
 // mrac or none).
 RunOptions options(const std::string& scenario, const std::string& profile,
                    const std::string& controller = "none", unsigned seed = 1) {
-  RunOptions o;
-  o.scenario = config::readScenario(config::loadYamlFile(config::scenarioPath(scenario)).root());
-  o.robot = config::loadRobotSpec(o.scenario.robot);
-  o.mpc =
-      config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
-  o.profile = simProfile(profile);
-  o.seed = seed;
-  if (controller != "none") o.controller = config::loadController(controller, 0.001);
-  return o;
+  return testing::shippedScenario(scenario, profile, controller, seed);
 }
 
 RunSummary run(const RunOptions& o) {

@@ -9,26 +9,14 @@
 #include <sstream>
 #include <string>
 
-#include "aimpc/config/controller_settings.h"
-#include "aimpc/config/mpc_settings.h"
-#include "aimpc/config/robot_spec.h"
-#include "aimpc/config/scenario.h"
 #include "aimpc/sim/episode.h"
-#include "aimpc/sim/recorder.h"
+#include "shipped_scenario.h"
 
 namespace aimpc::sim {
 namespace {
 
-RunOptions options(const std::string& scenario, const std::string& controller,
-                   const std::string& profile = "sim") {
-  RunOptions o;
-  o.scenario = config::readScenario(config::loadYamlFile(config::scenarioPath(scenario)).root());
-  o.robot = config::loadRobotSpec(o.scenario.robot);
-  o.mpc =
-      config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
-  o.profile = simProfile(profile);
-  if (controller != "none") o.controller = config::loadController(controller, 0.001);
-  return o;
+RunOptions options(const std::string& scenario, const std::string& controller) {
+  return testing::shippedScenario(scenario, "sim", controller);
 }
 
 struct Outcome {
