@@ -105,7 +105,7 @@ TEST(Scenario, HandleHeightOfTheSceneAndOfTheTask) {
 // Finding: `scene:` loaded any .xml on disk ("models/truth/" + scene + ".xml" with '..' in it).
 // It names a model of models/truth; a path is refused, naming the --scene-file option.
 TEST(Scenario, SceneIsAModelNameNotAPath) {
-  for (const char* path : {"../../../tmp/door", "/tmp/door", "sub/door", "..", "..\\door"}) {
+  for (const char* path : {"../../../tmp/door", "/etc/door", "sub/door", "..", "..\\door"}) {
     const std::string error = errorOf(std::string(kBase) + "scene: '" + path + "'\n");
     EXPECT_EQ(error.rfind("s.yaml:7: scene: must be a model name in models/truth", 0), 0u)
         << path << ": " << error;
