@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <tuple>
 
 #include "job_pool.h"
 #include "output.h"
@@ -130,6 +131,19 @@ std::vector<Case> catalogue() {
         {faultList(push("base", f, 0, 0, 1.0, 0.1))}, 3.0, Expect::kComplete);
   add("balance_push_minus_y_8ns", "push", "balance", "none",
       {faultList(push("base", 0, -80, 0, 1.0, 0.1))}, 3.0, Expect::kComplete);
+  // up to 90 % of the largest push recovered from (`--push-limit`, docs/results.md): no fall,
+  // the supervisor may abort
+  for (const auto& [name, fx, fy] :
+       std::vector<std::tuple<std::string, double, double>>{{"x_27ns", 270, 0},
+                                                            {"minus_x_31ns", -310, 0},
+                                                            {"y_28ns", 0, 280},
+                                                            {"minus_y_28ns", 0, -280}})
+    add("balance_push_" + name, "push", "balance", "none",
+        {faultList(push("base", fx, fy, 0, 1.0, 0.1))}, 3.0, Expect::kSurvive);
+  for (const auto& [name, fx, fy] : std::vector<std::tuple<std::string, double, double>>{
+           {"x_15ns", 150, 0}, {"y_35ns", 0, 350}, {"minus_y_6ns", 0, -65}})
+    add("door_light_push_base_" + name, "push", "door_light", "mrac",
+        {faultList(push("base", fx, fy, 0, 2.0, 0.1))}, -1, Expect::kSurvive);
   add("door_light_push_base_y_4ns", "push", "door_light", "mrac",
       {faultList(push("base", 0, 40, 0, 2.0, 0.1))}, -1, Expect::kComplete);
   add("door_light_push_gripper_down", "push", "door_light", "mrac",
