@@ -617,23 +617,21 @@ std::string YamlNode::choiceOr(std::string_view key, std::string fallback,
 }
 
 std::vector<double> YamlNode::numbers(std::string_view key, int size, const Range& range) const {
-  return read<std::vector<double>>(
-      key, std::nullopt, std::vector<double>(std::max(size, 0), inside(range)),
-      [&](const YAML::Node& v, const Where& at) {
-        return toSequence<double>(v, at, size, "number",
-                                  [&](const YAML::Node& item, const Where& item_at) {
-                                    return toNumber(item, item_at, range);
-                                  });
-      },
-      [&](const std::string& path, const std::vector<double>& x) {
-        state_->effective.setNumbers(path, x);
-      });
+  return readNumbers(key, std::nullopt, std::vector<double>(std::max(size, 0), inside(range)), size,
+                     range);
 }
 
 std::vector<double> YamlNode::numbersOr(std::string_view key, std::vector<double> fallback,
                                         int size, const Range& range) const {
+  return readNumbers(key, fallback, fallback, size, range);
+}
+
+std::vector<double> YamlNode::readNumbers(std::string_view key,
+                                          std::optional<std::vector<double>> fallback,
+                                          std::vector<double> placeholder, int size,
+                                          const Range& range) const {
   return read<std::vector<double>>(
-      key, fallback, fallback,
+      key, std::move(fallback), std::move(placeholder),
       [&](const YAML::Node& v, const Where& at) {
         return toSequence<double>(v, at, size, "number",
                                   [&](const YAML::Node& item, const Where& item_at) {

@@ -112,23 +112,10 @@ SafetyAction SafetySupervisor::step(const SafetyInputs& in) {
         s_.max_policy_age, 0, SafetyAction::kFallback);
   if (in.mpc_update_ok) failed_updates_ = 0;
   if (in.mpc_update_failed) ++failed_updates_;
-  {  // one failed update: hold (an event at the start of a streak); max in a row: fallback
-    const int i = static_cast<int>(SafetyTrigger::kMpcFailures);
-    if (failed_updates_ == 0) raised_[i] = false;
-    if (failed_updates_ >= 1) tick_action_ = std::max(tick_action_, SafetyAction::kHold);
-    const bool over = failed_updates_ >= s_.max_failed_updates;
-    if (over) tick_action_ = std::max(tick_action_, SafetyAction::kFallback);
-    if (over && !raised_[i]) {
-      raised_[i] = true;
-      const SafetyEvent e{now_, SafetyTrigger::kMpcFailures, SafetyAction::kFallback,
-                          static_cast<double>(failed_updates_),
-                          static_cast<double>(s_.max_failed_updates)};
-      if (event_count_ < kMaxEvents) events_[event_count_] = e;
-      ++event_count_;
-      last_trigger_ = i;
-      if (reason_.action < SafetyAction::kAbort) reason_ = e;
-    }
-  }
+  // one failed update: hold (no event); max_failed_updates in a row: fallback
+  if (failed_updates_ >= 1) tick_action_ = std::max(tick_action_, SafetyAction::kHold);
+  check(SafetyTrigger::kMpcFailures, failed_updates_ >= s_.max_failed_updates, failed_updates_,
+        s_.max_failed_updates, 0, SafetyAction::kFallback);
   check(SafetyTrigger::kNonFinite, !in.state_finite, 1.0, 0.0, 0, SafetyAction::kFallback);
   constexpr double kInRow = std::numeric_limits<double>::quiet_NaN();
   check(SafetyTrigger::kBadReadings, !in.reading_ok, kInRow, s_.max_bad_reading_time,

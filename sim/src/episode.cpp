@@ -50,9 +50,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   config.control_period = world.timestep();
   FaultInjector faults(sc.faults, robot, o.seed);
   const double settle = sc.settle_time;
-  if (std::any_of(sc.faults.begin(), sc.faults.end(), [](const Fault& f) {
-        return f.kind == FaultKind::kMpcStall || f.kind == FaultKind::kMpcFailure;
-      }))
+  if (!faults.empty())  // kNone outside an MPC fault's window
     config.mpc_fault = [&faults, settle](double t) { return faults.mpcFault(t - settle); };
   control::WholeBodyController controller(config);
   control::SensorReadings faulty_readings;

@@ -27,6 +27,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using aimpc::testing::readFile;
 using aimpc::testing::UniqueTempDir;
 
 struct Result {
@@ -43,13 +44,6 @@ Result aimpc(const std::string& args) {
     out.append(buf.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // The shipped drive scenario with one line replaced (or appended when `from` is empty).

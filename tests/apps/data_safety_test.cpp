@@ -39,15 +39,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using aimpc::testing::readFile;
 using aimpc::testing::UniqueTempDir;
 using Clock = std::chrono::steady_clock;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 nlohmann::json readJson(const fs::path& p) {
   return nlohmann::json::parse(readFile(p));  // throws (fails the test) on a broken file

@@ -1,6 +1,6 @@
 // A fresh folder of its own for one test (mkdtemp under the test temp folder), removed with the
 // object. Two test runs at once (`ctest -j2` twice) never share a path. Set AIMPC_KEEP_TEST_FILES
-// to keep the folders for inspection.
+// to keep the folders for inspection. readFile: a whole text file ("" when it cannot be read).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -20,8 +21,7 @@ class UniqueTempDir {
   explicit UniqueTempDir(const std::string& prefix = "aimpc_test") {
     std::string pattern =
         (std::filesystem::path(::testing::TempDir()) / (prefix + "_XXXXXX")).string();
-    if (!mkdtemp(pattern.data()))
-      throw std::runtime_error("mkdtemp failed for '" + pattern + "'");
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for '" + pattern + "'");
     path_ = pattern;
   }
   ~UniqueTempDir() {
@@ -45,5 +45,12 @@ class UniqueTempDir {
  private:
   std::filesystem::path path_;
 };
+
+inline std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 }  // namespace aimpc::testing

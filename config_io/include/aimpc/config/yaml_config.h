@@ -212,6 +212,10 @@ class YamlNode {
   std::optional<Entry> lookup(std::string_view key) const;  // find, and mark it used if present
   std::string pathOf(std::string_view key) const;
   ConfigError errorAt(std::string_view key, const std::string& message) const;
+  // numbers() (fallback absent: the key is required) and numbersOr().
+  std::vector<double> readNumbers(std::string_view key, std::optional<std::vector<double>> fallback,
+                                  std::vector<double> placeholder, int size,
+                                  const Range& range) const;
   // The reader behind number(), integer(), ...: `fallback` = nullopt for a required key;
   // `placeholder` is returned after a recorded error (fallback when there is one).
   template <class T, class Convert, class Record>
