@@ -66,6 +66,7 @@ control::SafetySettings readSafety(const YamlNode& node, std::string_view key) {
   s.max_saturation_time =
       n.numberOr("max_saturation_time", s.max_saturation_time, Range{0.0, 60.0, false, true});
   s.max_gated_time = n.numberOr("max_gated_time", s.max_gated_time, Range{0.0, 60.0, false, true});
+  s.max_free_force = n.numberOr("max_free_force", s.max_free_force, Range{0.0, 1e4, false, true});
   s.max_tracking_error =
       n.numberOr("max_tracking_error", s.max_tracking_error, Range{0.0, 10.0, false, true});
   s.tracking_time = n.numberOr("tracking_time", s.tracking_time, Range{0.0, 60.0, false, true});

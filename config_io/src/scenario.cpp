@@ -120,6 +120,7 @@ sim::Scenario readScenario(const YamlNode& node) {
     s.door_ball_arc = door.boolean("ball_arc");
     s.door_ball_weight = door.numberOr("ball_weight", 0.0, kWeight);
     s.door_measurement_std = door.numberOr("measurement_std", 1.2e-3, inRange(1e-5, 0.1));
+    s.door_gate_nis = door.numberOr("gate_nis", s.door_gate_nis, inRange(1.0, 1e12));
     s.door_hinge_side = door.choiceOr("hinge_side", "left", {"left", "right"}) == "left" ? 1 : -1;
     s.door_direction_from_motion =
         door.numberOr("direction_from_motion", s.door_direction_from_motion, inRange(0.0, 0.3));

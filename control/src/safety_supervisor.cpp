@@ -29,6 +29,10 @@ const char* toString(SafetyTrigger trigger) {
       return "saturation";
     case SafetyTrigger::kDoorInnovation:
       return "door_innovation";
+    case SafetyTrigger::kFilterInnovation:
+      return "filter_innovation";
+    case SafetyTrigger::kFreeArmForce:
+      return "free_arm_force";
     case SafetyTrigger::kTrackingError:
       return "tracking_error";
     case SafetyTrigger::kFallbackFailed:
@@ -70,6 +74,7 @@ SafetySupervisor::SafetySupervisor(const SafetySettings& s, double dt) : s_(s), 
   positive(s.force_peak_time, "force_peak_time");
   positive(s.max_saturation_time, "max_saturation_time");
   positive(s.max_gated_time, "max_gated_time");
+  positive(s.max_free_force, "max_free_force");
   positive(s.max_tracking_error, "max_tracking_error");
   positive(s.tracking_time, "tracking_time");
   if (s.max_failed_updates < 1)
@@ -132,6 +137,10 @@ SafetyAction SafetySupervisor::step(const SafetyInputs& in) {
         ticks(s_.max_saturation_time), SafetyAction::kAbort);
   check(SafetyTrigger::kDoorInnovation, in.door_gated, kInRow, s_.max_gated_time,
         ticks(s_.max_gated_time), SafetyAction::kAbort);
+  check(SafetyTrigger::kFilterInnovation, in.filter_gated, kInRow, s_.max_gated_time,
+        ticks(s_.max_gated_time), SafetyAction::kAbort);
+  check(SafetyTrigger::kFreeArmForce, in.free_force > s_.max_free_force, in.free_force,
+        s_.max_free_force, ticks(s_.force_time), SafetyAction::kAbort);
   check(SafetyTrigger::kTrackingError, in.tracking_error > s_.max_tracking_error, in.tracking_error,
         s_.max_tracking_error, ticks(s_.tracking_time), SafetyAction::kAbort);
   check(SafetyTrigger::kFallbackFailed, in.fallback_failed, 1.0, 0.0, 0, SafetyAction::kStop);

@@ -123,6 +123,7 @@ WholeBodyController::WholeBodyController(ControllerConfig config)
     d.nominal_radius = s.door_nominal_radius;
     d.ball_arc = s.door_ball_arc && robot_->hasOmniwheels();
     d.ekf.measurement_std = s.door_measurement_std;
+    d.ekf.gate_nis = s.door_gate_nis;
     d.replan_time_constant = s.door_replan_time_constant;
     d.hinge_side = s.door_hinge_side;
     d.direction_from_motion = s.door_direction_from_motion;
@@ -248,8 +249,10 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   const Eigen::Vector3d ee = model::framePose(*robot_, kin_, grasp_).translation;
   if (starting || engaging)  // the references start at the measured pose
     startTask(ee, x, engaging);
-  else if (door_ && interacting)
-    door_->update(dt, ee);
+  else if (door_ && interacting)  // unusable readings hold the estimate: the EKF only predicts
+    door_->update(dt, command_.status == CommandStatus::kBadReading
+                          ? Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN())
+                          : ee);
   if (running) task_->setNow(tau);
   diag_.door = door_ && door_->started();
   if (diag_.door) {
@@ -322,7 +325,8 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   // The safety supervisor (safety_supervisor.h) on what this tick saw.
   SafetyInputs in;
   in.time = t;
-  in.state_finite = x.allFinite() && command_.status != CommandStatus::kNonFinite;
+  in.state_finite = x.allFinite() && command_.status != CommandStatus::kNonFinite &&
+                    lambda_.allFinite() && force_observer_.externalForce().allFinite();
   in.reading_ok = readings_ok;
   if (robot_->hasOmniwheels()) {
     const auto& w = robot_->omniwheels();
@@ -332,10 +336,19 @@ const Command& WholeBodyController::update(double t, const SensorReadings& readi
   in.policy_age = diag_.policy_age;
   in.mpc_update_failed = mpc_failed_;
   in.mpc_update_ok = mpc_ok_;
-  if (config_.interaction && interacting && t >= 5.0 / s.force_observer_gain)
-    in.force = lambda_.norm();
+  const bool observer_settled = t >= 5.0 / s.force_observer_gain;
+  if (config_.interaction && interacting && observer_settled) in.force = lambda_.norm();
+  // Before the grasp of a task that grasps (settling, the approach) the arm is free: once the
+  // observer has settled (5 / its gain) on usable readings, it should see no force at the
+  // gripper. (Not after a release: the let-go transient; not for tasks without a grasp, whose
+  // arm is never in contact: a residual there is an estimate error, not a contact.)
+  if (!readings_ok) last_bad_reading_ = t;
+  if (grasps && !engaged_ && t >= 5.0 / s.force_observer_gain &&
+      t - last_bad_reading_ >= 5.0 / s.force_observer_gain)
+    in.free_force = lambda_.norm();
   in.saturated = saturated;
-  in.door_gated = door_ && door_->started() && door_->ekf().gatedInARow() > 0;
+  in.door_gated = door_ && door_->started() && door_->ekf().overGateInARow() > 0;
+  in.filter_gated = config_.interaction && interacting && config_.interaction->lastSampleGated();
   if (interacting && diag_.ee_tracking) in.tracking_error = (ee - diag_.ee_reference).norm();
   in.fallback_failed = fallback_failed_;
   const SafetyAction action = supervisor_.step(in);

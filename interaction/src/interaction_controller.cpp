@@ -61,7 +61,9 @@ bool MiacInteraction::update(double dt, const InteractionTask& task,
     x1f_ += a * (x1 - x1f_);
     x2f_ += a * (x2 - x2f_);
   }
+  const std::size_t rejected = filter_.rejectedByGate();
   if (meas.force_valid) filter_.update(x1f_, x2f_, task.direction.dot(meas.force_applied));
+  gated_ = filter_.rejectedByGate() > rejected;
   const Eigen::Vector4d& pi = filter_.estimate();
   setModel(task, pi[0], pi[1], pi[2], pi[3], f, out);
   terms_ = {task.direction.dot(f), 0.0};

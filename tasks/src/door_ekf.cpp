@@ -47,6 +47,7 @@ DoorEkf::DoorEkf(const Prior& prior, const Settings& settings)
   require(finiteNonNegative(s.angular_accel_psd),
           "settings.angular_accel_psd must be finite and >= 0");
   require(s.gate_nis > 0.0, "settings.gate_nis must be > 0 (+inf: no gate)");
+  require(s.reacquire_after >= 0, "settings.reacquire_after must be >= 0 (0: never)");
 
   require(finiteNonNegative(p.direction_from_motion),
           "prior.direction_from_motion must be finite and >= 0");
@@ -80,7 +81,7 @@ void DoorEkf::reset() {
   yaw_offset_ = 0.0;
   direction_found_ = prior_.direction_from_motion <= 0.0;
   last_innovation_.setZero();
-  skipped_non_finite_ = gated_ = gated_in_a_row_ = 0;
+  skipped_non_finite_ = gated_ = gated_in_a_row_ = over_gate_in_a_row_ = reacquired_ = 0;
   last_nis_ = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -173,18 +174,32 @@ bool DoorEkf::update(const Eigen::Vector2d& z) {
   const MeasurementJacobian h = measurementJacobian(state_);
   const Eigen::Vector2d y = z - measurementFunction(state_);
   const double r = settings_.measurement_std * settings_.measurement_std;
-  const Eigen::Matrix<double, kStateSize, 2> pht = covariance_ * h.transpose();
-  const Eigen::Matrix2d innovation_cov = h * pht + r * Eigen::Matrix2d::Identity();
-  const Eigen::Matrix2d s_inv = innovation_cov.inverse();
+  const auto innovationInverse = [&](Eigen::Matrix<double, kStateSize, 2>& pht) {
+    pht = covariance_ * h.transpose();
+    const Eigen::Matrix2d innovation_cov = h * pht + r * Eigen::Matrix2d::Identity();
+    return Eigen::Matrix2d(innovation_cov.inverse());
+  };
+  Eigen::Matrix<double, kStateSize, 2> pht;
+  Eigen::Matrix2d s_inv = innovationInverse(pht);
   if (!y.allFinite() || !s_inv.allFinite()) {
     ++skipped_non_finite_;
     return false;
   }
   last_nis_ = y.dot(s_inv * y);
-  if (direction_found_ && last_nis_ > settings_.gate_nis) {
+  const bool over = direction_found_ && last_nis_ > settings_.gate_nis;
+  over_gate_in_a_row_ = over ? over_gate_in_a_row_ + 1 : 0;
+  if (over && (settings_.reacquire_after <= 0 ||
+               gated_in_a_row_ < static_cast<std::size_t>(settings_.reacquire_after))) {
     ++gated_;
     ++gated_in_a_row_;
     return false;
+  }
+  if (over) {  // re-acquire: the angle, not the measurement, is off
+    const double along = y.dot(tangentAt(angle() + sigma() * state_[kYaw])) / radius();
+    covariance_(kAngle, kAngle) += along * along;
+    covariance_(kRate, kRate) += prior_.angular_rate_std * prior_.angular_rate_std;
+    s_inv = innovationInverse(pht);
+    ++reacquired_;
   }
   gated_in_a_row_ = 0;
   Eigen::Matrix<double, kStateSize, 2> k = pht * s_inv;

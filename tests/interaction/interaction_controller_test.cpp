@@ -110,5 +110,37 @@ TEST(InteractionController, MiacIdentifiesAnEnvironmentAlongAnObliqueDirection) 
   EXPECT_NEAR(out.static_force, fs, 0.05 * fs);
 }
 
+// MIAC reports a sample its Kalman filter's innovation gate rejected (for the safety
+// supervisor's filter_innovation trigger), and only that sample.
+TEST(InteractionController, MiacReportsAGatedSample) {
+  const double dt = 0.001, k = 30.0;
+  EnvironmentKalmanFilter::Settings kf;
+  kf.sample_time = dt;
+  kf.measurement_noise = 0.01;
+  MiacInteraction miac(ImpedancePd(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), kf);
+  PdInteraction pd(ImpedancePd(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()));
+  const InteractionTask t = task();
+  model::EnvironmentParameters out;
+  InteractionMeasurement meas;
+  const auto sample = [&](double time, double extra_force) {
+    const double x1 = 0.05 * std::sin(3.0 * time);
+    meas.p = (t.x0 + x1) * t.direction;
+    meas.pdot = 0.15 * std::cos(3.0 * time) * t.direction;
+    meas.force_applied = (k * x1 + extra_force) * t.direction;
+    EXPECT_TRUE(miac.update(dt, t, meas, out));
+    EXPECT_TRUE(pd.update(dt, t, meas, out));
+  };
+  for (int i = 0; i < 5000; ++i) {
+    sample(i * dt, 0.0);
+    ASSERT_FALSE(miac.lastSampleGated()) << "sample " << i;
+  }
+  sample(5.0, 500.0);  // a force spike far outside the filter's innovation covariance
+  EXPECT_TRUE(miac.lastSampleGated());
+  EXPECT_EQ(miac.filter().rejectedByGate(), 1u);
+  EXPECT_FALSE(pd.lastSampleGated());
+  sample(5.001, 0.0);
+  EXPECT_FALSE(miac.lastSampleGated());
+}
+
 }  // namespace
 }  // namespace aimpc::interaction

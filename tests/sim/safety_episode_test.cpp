@@ -2,7 +2,8 @@
 // faults`): a 100 ms sensor fault is survived with the door opened; an MPC stall beyond the
 // policy-age limit hands the robot to the fallback LQR, aborts the task and does not fall; a task
 // beyond the robot (a 6 kg payload) is aborted before a fall, with the grasp force bounded; a
-// push on the base is recovered from.
+// push on the base is recovered from; a push on the free gripper and frozen arm encoders are
+// caught by the observer residual and the door EKF's gate.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -91,6 +92,47 @@ TEST(SafetyEpisode, PushOnTheBaseIsRecoveredFrom) {
   const Outcome r = run(o);
   ASSERT_TRUE(r.summary.succeeded()) << r.summary.fault << r.summary.safety_reason;
   EXPECT_GT(r.summary.max_tilt_deg, 1.0) << "the push tilted the robot";
+}
+
+// The arm is free during the approach to a low handle: a push on the gripper there shows in
+// the momentum observer's residual as a force at a free gripper, an unplanned contact, and the
+// task is aborted before the grasp.
+TEST(SafetyEpisode, GripperPushedDuringTheApproachIsAbortedAsAnUnplannedContact) {
+  RunOptions o = options("door_light", "mrac");
+  o.scenario.door_overrides.handle_height = 0.96;
+  o.scenario.door_handle_height = 0.96;
+  Fault push = window(FaultKind::kPush, 0.5, 0.6);  // task time: during the 2 s approach
+  push.target = PushTarget::kGripper;
+  push.force = Eigen::Vector3d(0.0, 0.0, -25.0);
+  o.scenario.faults = {push};
+  o.scenario.duration = 4.0;
+  const Outcome r = run(o);
+  EXPECT_FALSE(r.summary.fell) << r.summary.fault;
+  ASSERT_TRUE(r.summary.safety_aborted) << r.summary.fault;
+  EXPECT_NE(r.summary.safety_reason.find("free_arm_force"), std::string::npos)
+      << r.summary.safety_reason;
+  // 0.3 s over 20 N after the push began (the observer's lag adds a few ms)
+  EXPECT_GT(r.summary.safety_events[0].time, o.scenario.settle_time + 0.8);
+  EXPECT_LT(r.summary.safety_events[0].time, o.scenario.settle_time + 0.9);
+  EXPECT_EQ(r.log.find(",grasp,"), std::string::npos) << "the gripper never closed";
+}
+
+// Arm encoders with a bias step mid-opening (0.1 rad on every joint): the measured grasp point
+// leaves the door's arc for good, the door EKF's gate rejects it in a row, and the supervisor
+// aborts: the gripper lets go and the robot balances.
+TEST(SafetyEpisode, ArmEncoderBiasIsGatedByTheDoorEkfAndTheTaskAborted) {
+  RunOptions o = options("door_light", "mrac");
+  Fault f = window(FaultKind::kBias, 2.0, 3.0);
+  f.channel = SensorChannel::kArmEncoders;
+  f.magnitude = 0.1;
+  o.scenario.faults = {f};
+  o.scenario.duration = 5.0;
+  const Outcome r = run(o);
+  EXPECT_FALSE(r.summary.fell) << r.summary.fault;
+  ASSERT_TRUE(r.summary.safety_aborted) << r.summary.fault;
+  EXPECT_NE(r.summary.safety_reason.find("door_innovation"), std::string::npos)
+      << r.summary.safety_reason;
+  EXPECT_NEAR(r.summary.safety_events[0].time, o.scenario.settle_time + 2.2, 0.01);
 }
 
 // A robot that falls while settling reports the fall's tilt (not 0: the task metrics had not

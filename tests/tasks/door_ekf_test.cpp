@@ -350,6 +350,74 @@ void print(const Scenario& sc, unsigned seed, const RunResult& r) {
 // noise: from a hinge 10 cm and a radius 10 cm off, within 1 cm and 1 deg (for good) before the
 // door reaches 20 deg. With 2 mm noise no estimator can meet it (the Cramer-Rao sigma_r at 20 deg
 // is 9 mm, see AttainsTheCramerRaoBound); the bound scales with the noise, 2.3 mm at 0.5 mm.
+// The innovation gate: a grasp point far off the predicted arc (an encoder spike) is not
+// applied and is counted, in a row until a consistent measurement comes; with the gate off the
+// same outlier moves the state.
+TEST(DoorEkf, GateRejectsAnOutlierAndCountsItInARow) {
+  const TrueDoor door;
+  DoorEkf::Settings gated;
+  gated.gate_nis = 30.0;
+  DoorEkf ekf(priorFor(door, 0.85), gated), open(priorFor(door, 0.85));
+  for (int k = 0; k < 300; ++k) {
+    for (DoorEkf* f : {&ekf, &open}) {
+      f->predict(0.001);
+      f->update(door.handle(trueAngle(k * 0.001)));
+    }
+  }
+  EXPECT_EQ(ekf.gated(), 0u);
+  const Eigen::Vector2d spike = door.handle(trueAngle(0.300)) + Eigen::Vector2d(0.05, 0.0);
+  for (DoorEkf* f : {&ekf, &open})
+    ASSERT_TRUE(f->predict(0.001));
+  const DoorEkf::State s = ekf.state();
+  EXPECT_FALSE(ekf.update(spike));
+  EXPECT_GT(ekf.lastNis(), 30.0);
+  EXPECT_TRUE(ekf.state() == s);
+  EXPECT_FALSE(ekf.update(spike));
+  EXPECT_EQ(ekf.gated(), 2u);
+  EXPECT_EQ(ekf.gatedInARow(), 2u);
+  EXPECT_TRUE(open.update(spike));  // no gate: applied
+  EXPECT_GT((open.hinge() - ekf.hinge()).norm() + std::abs(open.angle() - ekf.angle()), 1e-3);
+  ASSERT_TRUE(ekf.predict(0.001));
+  EXPECT_TRUE(ekf.update(door.handle(trueAngle(0.301))));
+  EXPECT_EQ(ekf.gatedInARow(), 0u);
+  EXPECT_EQ(ekf.gated(), 2u);
+}
+
+// Re-acquisition: a step of the measured angle that lasts (along the arc) is gated 20 times,
+// then followed: the measurements are back under the gate. A lasting offset across the arc is
+// not explained by the angle and stays over the gate.
+TEST(DoorEkf, LastingStepAlongTheArcIsReacquiredAndOneAcrossItIsNot) {
+  const TrueDoor door;
+  DoorEkf::Settings gated;
+  gated.gate_nis = 30.0;
+  for (const bool along : {true, false}) {
+    DoorEkf ekf(priorFor(door, door.radius), gated);
+    double t = 0.0;
+    for (int k = 0; k < 3000; ++k, t += 0.001)
+      ekf.step(0.001, door.handle(trueAngle(t)));
+    ASSERT_EQ(ekf.gated(), 0u);
+    const double step_angle = 0.03;  // [rad], 2.2 cm along the arc
+    std::size_t largest_over = 0;
+    for (int k = 0; k < 300; ++k, t += 0.001) {
+      const double theta = trueAngle(t);
+      const Eigen::Vector2d z =
+          along ? door.handle(theta + step_angle)
+                : door.handle(theta) + 0.025 * (door.handle(theta) - door.hinge).normalized();
+      ekf.step(0.001, z);
+      largest_over = std::max(largest_over, ekf.overGateInARow());
+    }
+    if (along) {
+      EXPECT_EQ(ekf.gated(), 20u);
+      EXPECT_EQ(ekf.reacquired(), 1u);
+      EXPECT_EQ(ekf.overGateInARow(), 0u) << "back under the gate";
+      EXPECT_NEAR(ekf.angle(), trueAngle(t - 0.001) + step_angle, 0.005);
+      EXPECT_LT(largest_over, 40u);
+    } else {
+      EXPECT_GT(ekf.overGateInARow(), 200u) << "still inconsistent after 0.3 s";
+    }
+  }
+}
+
 TEST(DoorEkf, ConvergesBeforeTwentyDegreesFromTenCentimetreOffPrior) {
   for (const Scenario& sc : scenarios()) {
     if (sc.rate_hz < 999.0) continue;

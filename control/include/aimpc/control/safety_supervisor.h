@@ -5,7 +5,8 @@
 //   trigger                                        limit (SafetySettings)          action
 //   policy in force older than the limit           max_policy_age [s]              fallback
 //   MPC updates failed in a row                    max_failed_updates              fallback
-//   state estimate or policy control not finite    -                               fallback
+//   state estimate, policy control, observer       -                               fallback
+//   residual or filter estimate not finite
 //   sensor readings unusable (held estimate)       max_bad_reading_time [s]        fallback
 //   base tilt |(pitch, roll)| of the estimate      max_tilt_deg [deg]              abort
 //   base tilt rate                                 max_tilt_rate_deg_s [deg/s]     abort
@@ -13,7 +14,11 @@
 //   ... far over it (a door at its stop)           max_force_peak [N] for
 //                                                  force_peak_time [s]             abort
 //   an input at its torque limit                   max_saturation_time [s]         abort
-//   door EKF measurements gated in a row           max_gated_time [s]              abort
+//   door EKF measurements over its gate in a row   max_gated_time [s]              abort
+//   MIAC Kalman filter samples gated in a row      max_gated_time [s]              abort
+//   before the grasp, the momentum observer's      max_free_force [N] for
+//   residual shows a force at the free gripper     force_time [s]                  abort
+//   (an unplanned contact or a torque-sensor fault)
 //   grasp-point tracking error over the limit      max_tracking_error [m] for
 //                                                  tracking_time [s]               abort
 //   the fallback's own control not finite          -                               stop
@@ -48,7 +53,8 @@ struct SafetySettings {
   double max_force_peak = 70.0;        // [N] a force this large is an abort sooner:
   double force_peak_time = 0.02;       // [s] over max_force_peak in a row
   double max_saturation_time = 0.1;    // [s] any input at its limit in a row
-  double max_gated_time = 0.2;         // [s] door EKF measurements gated in a row
+  double max_gated_time = 0.2;         // [s] door EKF or MIAC filter samples gated in a row
+  double max_free_force = 20.0;        // [N] |force estimate| before the grasp (the arm free)
   double max_tracking_error = 0.15;    // [m] |grasp point - its reference| while tracked
   double tracking_time = 0.5;          // [s] over max_tracking_error in a row
 };
@@ -64,10 +70,12 @@ enum class SafetyTrigger {
   kForcePeak,
   kSaturation,
   kDoorInnovation,
+  kFilterInnovation,
+  kFreeArmForce,
   kTrackingError,
   kFallbackFailed,
 };
-inline constexpr int kSafetyTriggerCount = 12;
+inline constexpr int kSafetyTriggerCount = 14;
 const char* toString(SafetyTrigger trigger);
 
 enum class SafetyAction { kNone, kHold, kAbort, kFallback, kStop };
@@ -89,9 +97,11 @@ struct SafetyInputs {
   double policy_age = std::numeric_limits<double>::quiet_NaN();  // [s], NaN: no policy yet
   bool mpc_update_failed = false;  // an MPC update this tick published nothing
   bool mpc_update_ok = false;      // an MPC update this tick published a policy
-  double force = std::numeric_limits<double>::quiet_NaN();           // [N]
-  bool saturated = false;                                            // an input at its limit
-  bool door_gated = false;                                           // the EKF gated z
+  double force = std::numeric_limits<double>::quiet_NaN();       // [N] while interacting
+  double free_force = std::numeric_limits<double>::quiet_NaN();  // [N] before the grasp
+  bool saturated = false;                                        // an input at its limit
+  bool door_gated = false;    // the door EKF's grasp point is over its gate (gated or re-acquired)
+  bool filter_gated = false;  // the MIAC Kalman filter gated its sample this tick
   double tracking_error = std::numeric_limits<double>::quiet_NaN();  // [m]
   bool fallback_failed = false;  // the fallback's control was not finite
 };

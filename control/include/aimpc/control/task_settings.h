@@ -57,6 +57,11 @@ struct TaskSettings {
   double door_max_rate = 0.25, door_max_acceleration = 0.25;  // [rad/s], [rad/s^2]
   double door_nominal_radius = 0.75;                          // [m] the EKF's prior
   double door_measurement_std = 1.2e-3;  // [m] grasp-point noise the EKF assumes
+  // [-] the EKF's innovation gate on y^T S^-1 y (2 dof; chi^2 p = 3e-7 at 30): a grasp point
+  // this far off the predicted arc (an encoder spike, a slipped grasp) is not applied, and the
+  // supervisor aborts when it lasts (SafetySettings::max_gated_time). On the nominal doors the
+  // largest value seen is 24 in 9000 samples.
+  double door_gate_nis = 30.0;
   // The task's rough prior of the door: the hinge side (+1 on the robot's left, -1 right; the
   // door opens away from the robot, along its heading), the distance [m] of first motion from
   // which the EKF takes the opening direction (0 = the heading is the door's normal), and the

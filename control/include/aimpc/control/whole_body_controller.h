@@ -148,6 +148,7 @@ class WholeBodyController {
   Eigen::VectorXd x_start_;
   StateEstimator estimator_;
   ModeMachine modes_;
+  double last_bad_reading_ = -std::numeric_limits<double>::infinity();  // [s] controller time
   std::optional<tasks::DoorTask> door_;
   std::optional<TaskReference> task_;
   ocp::OptimalControlProblem problem_;

@@ -6,9 +6,9 @@
 //   f_ee = R_WT (diag(K_T) R_WT^T e + diag(D_T) R_WT^T edot),   e = x_d - x, edot = xdot_d - xdot.
 // R_WT (3 x 3) is the rotation whose columns are the task axes expressed in the world frame
 // (task_frame.h: tangential = along v, radial, vertical; the shipped gains make the door stiff
-// tangentially and compliant radially, paper V.B). Positions x, x_d [m] and velocities xdot, xdot_d [m/s] are the EE point in the
-// world frame; f_ee [N] is in the world frame. f_ee is the virtual force of paper eq. 7a (it enters
-// the planning model as -J^T f_ee). Stateless, allocation-free.
+// tangentially and compliant radially, paper V.B). Positions x, x_d [m] and velocities xdot, xdot_d
+// [m/s] are the EE point in the world frame; f_ee [N] is in the world frame. f_ee is the virtual
+// force of paper eq. 7a (it enters the planning model as -J^T f_ee). Stateless, allocation-free.
 #pragma once
 
 #include <Eigen/Core>

@@ -64,6 +64,9 @@ class InteractionController {
   virtual bool update(double dt, const InteractionTask& task, const InteractionMeasurement& meas,
                       model::EnvironmentParameters& out) = 0;
   const InteractionTerms& terms() const { return terms_; }
+  // Estimator health for the safety supervisor: the last update's sample was rejected by an
+  // innovation gate (MIAC's Kalman filter; the others have no gate).
+  virtual bool lastSampleGated() const { return false; }
 
  protected:
   InteractionTerms terms_;
@@ -93,15 +96,17 @@ class MiacInteraction : public InteractionController {
   std::string name() const override { return "miac"; }
   void reset() override {
     filter_.reset();
-    started_ = false;
+    started_ = gated_ = false;
   }
   bool update(double dt, const InteractionTask& task, const InteractionMeasurement& meas,
               model::EnvironmentParameters& out) override;
   const EnvironmentKalmanFilter& filter() const { return filter_; }
+  bool lastSampleGated() const override { return gated_; }
 
  private:
   ImpedancePd pd_;
   EnvironmentKalmanFilter filter_;
+  bool gated_ = false;
   double bandwidth_;
   bool started_ = false;
   double x1f_ = 0.0, x2f_ = 0.0;

@@ -111,6 +111,13 @@ class DoorEkf {
     // Innovation gate on the normalized innovation squared y^T S^-1 y (2 dof) once the opening
     // direction is found: a larger one is not applied (counted in gated()); +inf = no gate.
     double gate_nis = std::numeric_limits<double>::infinity();
+    // Re-acquisition: after this many measurements gated in a row the next one over the gate is
+    // applied, with the angle's variance raised by the squared innovation along the arc (over
+    // r) and the rate's by angular_rate_std^2: a step of the measured angle that lasts is the
+    // filter's own error (e.g. a state estimate dragged by a short sensor fault that then
+    // recovered), not an outlier. An offset across the arc (an encoder bias) stays over the gate
+    // (overGateInARow() grows). 0 = never re-acquire (gated for as long as it lasts).
+    int reacquire_after = 20;
   };
 
   // Throws std::invalid_argument naming the offending field (non-finite, zero opening direction,
@@ -169,6 +176,10 @@ class DoorEkf {
   double lastNis() const { return last_nis_; }
   std::size_t gated() const { return gated_; }
   std::size_t gatedInARow() const { return gated_in_a_row_; }
+  // Measurements over the gate in a row up to the last one, applied (re-acquired) or not: the
+  // measurements have been inconsistent with the door that long. Re-acquisitions so far.
+  std::size_t overGateInARow() const { return over_gate_in_a_row_; }
+  std::size_t reacquired() const { return reacquired_; }
 
  private:
   Eigen::Vector2d leafDirection(double theta) const;  // u(theta + sigma psi)
@@ -188,7 +199,8 @@ class DoorEkf {
   State state_;
   Covariance covariance_;
   Eigen::Vector2d last_innovation_ = Eigen::Vector2d::Zero();
-  std::size_t skipped_non_finite_ = 0, gated_ = 0, gated_in_a_row_ = 0;
+  std::size_t skipped_non_finite_ = 0, gated_ = 0, gated_in_a_row_ = 0, over_gate_in_a_row_ = 0;
+  std::size_t reacquired_ = 0;
   double last_nis_ = std::numeric_limits<double>::quiet_NaN();
   double yaw_offset_ = 0.0;
   std::array<Eigen::Vector2d, kMotionWindow> window_{};
