@@ -80,13 +80,14 @@ add_subdirectory(interaction)
 add_subdirectory(tasks)
 add_subdirectory(control)
 add_subdirectory(sim)
+add_subdirectory(viz)
 add_subdirectory(config_io)
 add_subdirectory(apps)
 
 # ---- Install and the exported package (find_package(aimpc)) ------------------------------------
 # Every library module: its target aimpc_<name> (build-tree alias aimpc::<name>), exported as
 # aimpc::<name>, headers from <module folder>/include. A new module: add its name here.
-set(AIMPC_MODULES model ocp solver mpc interaction tasks control sim config)
+set(AIMPC_MODULES model ocp solver mpc interaction tasks control sim viz config)
 
 # aimpc::aimpc: everything (an INTERFACE target over every module).
 add_library(aimpc_all INTERFACE)

@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
+  libegl-dev libgl-dev libgl1-mesa-dri libglfw3-dev ffmpeg xvfb xauth
 )
 
 missing=()

@@ -135,6 +135,12 @@ int main(int argc, char** argv) {
       ->required();
   run_cmd->add_flag("--overwrite", run.overwrite,
                     "replace an existing output folder (once the new one is complete)");
+  run_cmd->add_option("--video", run.video,
+                      "also render the run headless into this MP4 (H.264; needs ffmpeg)");
+  run_cmd->add_option("--video-fps", run.video_fps, "video frames per second of simulated time")
+      ->check(kFinite)
+      ->check(CLI::Range(1.0, 240.0));
+  run_cmd->add_option("--video-size", run.video_size, "video frame size WxH [px], even");
   run_cmd->add_option("--set", run.sets,
                       "scenario key over the file, KEY.PATH=VALUE (repeatable), e.g. "
                       "door.position_weight=1e3");

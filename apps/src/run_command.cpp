@@ -132,8 +132,18 @@ void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& e
       indent(config::effectiveYaml(sdoc)), indent(config::effectiveYaml(mdoc)), controller_yaml);
 }
 
-int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& dir,
-                sim::RunSummary& summary, std::string& error, const std::string& shown_dir) {
+void parseVideoSize(const std::string& text, int& width, int& height) {
+  char x = 0, rest = 0;
+  std::istringstream in(text);
+  if (!(in >> width >> x >> height) || x != 'x' || (in >> rest) || width < 16 || height < 16 ||
+      width > 4096 || height > 4096 || width % 2 || height % 2)
+    throw std::invalid_argument("--video-size '" + text +
+                                "': expected WxH in pixels, each even and in [16, 4096]");
+}
+
+int runToFolder(const sim::RunOptions& run_options, const std::string& effective,
+                const std::string& dir, sim::RunSummary& summary, std::string& error,
+                const std::string& shown_dir, const viz::VideoSettings* video_settings) {
   const auto shown = [&](const std::string& message) {
     return shown_dir.empty() ? message : replaced(message, dir, shown_dir);
   };
@@ -153,7 +163,13 @@ int runToFolder(const sim::RunOptions& run, const std::string& effective, const 
     error = shown(e.what());
     return 2;
   }
+  sim::RunOptions run = run_options;
+  std::optional<viz::RunVideo> video;
   try {
+    if (video_settings) {
+      video.emplace(*video_settings, run.robot);
+      run.observers.push_back(&*video);
+    }
     summary = sim::runEpisode(run, log->stream(), timing->stream());
   } catch (const std::exception& e) {
     error = e.what();
@@ -162,6 +178,11 @@ int runToFolder(const sim::RunOptions& run, const std::string& effective, const 
   const auto add = [&](const std::string& message) {
     error += (error.empty() ? "" : "; ") + shown(message);
   };
+  if (video) try {
+      video->close();
+    } catch (const std::exception& e) {
+      add(e.what());
+    }
   for (FileWriter* file : {&*log, &*timing})
     try {
       file->close();
@@ -198,9 +219,21 @@ int runCommand(const RunCommandOptions& o) {
     fmt::print(stderr, "aimpc run: {}\n", e.what());
     return 2;
   }
+  std::optional<viz::VideoSettings> video;
+  if (!o.video.empty()) {
+    video.emplace();
+    video->path = o.video;
+    video->fps = o.video_fps;
+    try {
+      parseVideoSize(o.video_size, video->width, video->height);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "aimpc run: {}\n", e.what());
+      return 2;
+    }
+  }
   sim::RunSummary summary;
   int code = runToFolder(run, effective, folder->staging().string(), summary, error,
-                         folder->path().string());
+                         folder->path().string(), video ? &*video : nullptr);
   if (code == 2) {  // nothing ran: the staging folder goes with `folder`
     fmt::print(stderr, "aimpc run: {}\n", error);
     return 2;

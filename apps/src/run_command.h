@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "aimpc/sim/episode.h"
+#include "aimpc/viz/run_video.h"
 
 namespace aimpc::apps {
 
@@ -31,7 +32,16 @@ struct RunCommandOptions {
   bool overwrite = false;  // replace an existing `out` (when the new output is complete)
   // scenario keys set over the file, "key.path=value" (config::loadYamlFile with assignments)
   std::vector<std::string> sets;
+  // --video FILE.mp4: the run rendered headless at video_fps frames per simulated second
+  // (viz/run_video.h); "" = none. video_size "WxH" [px].
+  std::string video;
+  double video_fps = 30.0;
+  std::string video_size = "640x480";
 };
+
+// "WxH" [px] -> width, height; throws std::invalid_argument naming the text (each side even, in
+// [16, 4096]).
+void parseVideoSize(const std::string& text, int& width, int& height);
 
 int runCommand(const RunCommandOptions& options);
 
@@ -47,7 +57,10 @@ void prepareRun(const RunCommandOptions& options, sim::RunOptions& run, std::str
 // 2 nothing ran: the folder or effective_config.yaml could not be written, or bad options
 // (`error` set). Messages name `shown_dir` in place of `dir` when given (the folder `dir`
 // becomes).
+// video: also render the run into this MP4 (null = no video); a video that fails is an error
+// (exit 1) that leaves the run's files in place.
 int runToFolder(const sim::RunOptions& run, const std::string& effective, const std::string& dir,
-                sim::RunSummary& summary, std::string& error, const std::string& shown_dir = "");
+                sim::RunSummary& summary, std::string& error, const std::string& shown_dir = "",
+                const viz::VideoSettings* video = nullptr);
 
 }  // namespace aimpc::apps

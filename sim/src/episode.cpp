@@ -127,6 +127,11 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
       recorder.logRow(t, x, metrics.eeTrue(), tilt, metrics.doorTrueDeg(), grasp_force, world,
                       controller);
     }
+    if (!o.observers.empty()) {
+      const EpisodeTick now{t, tau, tilt, metrics.eeTrue(), metrics.doorTrueDeg()};
+      for (EpisodeObserver* observer : o.observers)
+        observer->tick(now, world, controller);
+    }
     if (const std::string fault = world.step(); !fault.empty()) {
       r.sim_warnings.push_back(fault.substr(std::string("MuJoCo warning ").size()));
       r.fault = fault;

@@ -156,6 +156,19 @@ void World::act(const control::Command& command, double task_time) {
   Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * gripper_body_) = disturbance_;
   Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * gripper_body_ + 3) =
       (at - com).cross(disturbance_);
+  if (perturbed_body_ > 0 && perturbed_body_ < model_->nbody) {
+    Eigen::Map<Eigen::Matrix<double, 6, 1>> f(d->xfrc_applied + 6 * perturbed_body_);
+    if (perturbed_body_ != base_body_ && perturbed_body_ != gripper_body_) f.setZero();
+    f += perturbation_;
+  }
+}
+
+void World::setPerturbation(int body, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+  if (perturbed_body_ > 0 && perturbed_body_ != body && perturbed_body_ != base_body_ &&
+      perturbed_body_ != gripper_body_)
+    Eigen::Map<Eigen::Matrix<double, 6, 1>>(data_->xfrc_applied + 6 * perturbed_body_).setZero();
+  perturbed_body_ = body;
+  perturbation_ << force, torque;
 }
 
 std::string World::step() {

@@ -28,6 +28,27 @@
 
 namespace aimpc::sim {
 
+class World;
+
+// What an observer gets each tick: the truth an episode computes anyway.
+struct EpisodeTick {
+  double time = 0.0, task_time = 0.0;            // [s]
+  double tilt_deg = 0.0;                         // true base tilt [deg]
+  Eigen::Vector3d ee = Eigen::Vector3d::Zero();  // true grasp point [m, world]
+  double door_deg = 0.0;                         // true door angle [deg] (0 without a door)
+};
+
+// Watches an episode tick by tick (the video, the live viewer): called once per tick after the
+// command was applied and the row logged, before mj_step. An observer reads the world and the
+// controller; the only change it may make is World::setPerturbation (the viewer's mouse push,
+// which the controller never knows). A synchronous log is the same with or without observers.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual void tick(const EpisodeTick& tick, World& world,
+                    const control::WholeBodyController& controller) = 0;
+};
+
 struct RunOptions {
   Scenario scenario;
   SimProfile profile;
@@ -42,6 +63,8 @@ struct RunOptions {
   // When set and true (e.g. from a signal handler), the episode ends at the next tick boundary,
   // after the row of that tick, with RunSummary::interrupted. Not owned; must outlive the run.
   const std::atomic<bool>* stop_requested = nullptr;
+  // Called every tick (not owned; must outlive the run).
+  std::vector<EpisodeObserver*> observers;
 };
 
 struct RunSummary {

@@ -65,6 +65,9 @@ class World {
     base_push_ = base;
     gripper_push_ = gripper;
   }
+  // A push on any body (the live viewer's mouse), at its centre of mass [N, N m, world], from
+  // the next act() on until changed; body <= 0 (the world) = none. Adds to the pushes above.
+  void setPerturbation(int body, const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
   // Advances one timestep. Returns "" or the fault that ends the run (a MuJoCo warning).
   std::string step();
 
@@ -103,6 +106,8 @@ class World {
   std::vector<Eigen::VectorXd> queue_;  // actuation latency: front = applied now
   int grasp_eq_ = -1, gripper_body_ = -1, grasp_site_ = -1, wrist_servo_ = -1, base_body_ = -1;
   Eigen::Vector3d base_push_ = Eigen::Vector3d::Zero(), gripper_push_ = Eigen::Vector3d::Zero();
+  int perturbed_body_ = -1;
+  Eigen::Matrix<double, 6, 1> perturbation_ = Eigen::Matrix<double, 6, 1>::Zero();
   bool door_ = false, grasped_ = false, payload_pending_ = false, payload_held_ = false;
   double gripper_mass_ = 0.0, gripper_ipos_[3] = {0.0, 0.0, 0.0};
   Eigen::Vector3d disturbance_ = Eigen::Vector3d::Zero();
