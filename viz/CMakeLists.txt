@@ -7,7 +7,8 @@ add_library(aimpc_viz
   src/scene_renderer.cpp
   src/video_writer.cpp
   src/overlay.cpp
-  src/run_video.cpp)
+  src/run_video.cpp
+  src/viewer.cpp)
 target_include_directories(aimpc_viz PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(aimpc_viz PUBLIC aimpc::sim mujoco::mujoco Eigen3::Eigen PRIVATE OpenGL::EGL fmt::fmt)
+target_link_libraries(aimpc_viz PUBLIC aimpc::sim mujoco::mujoco Eigen3::Eigen PRIVATE OpenGL::EGL glfw fmt::fmt)
 add_library(aimpc::viz ALIAS aimpc_viz)

@@ -8,16 +8,23 @@
 // written), 130 / 143 stopped by SIGINT / SIGTERM (the output so far kept, marked interrupted).
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
+#include "aimpc/config/mpc_settings.h"
+#include "aimpc/sim/mujoco_handle.h"
 #include "bench_dynamics.h"
 #include "bench_faults.h"
 #include "bench_mpc.h"
 #include "bench_paper.h"
 #include "run_command.h"
+#include "view_command.h"
 
 namespace {
 
@@ -31,11 +38,51 @@ const CLI::Validator kFinite(
     },
     "FINITE", "Finite");
 
+// The names of the shipped YAML files in `folder` (sorted) with the first line of each one's
+// leading comment.
+std::vector<std::pair<std::string, std::string>> shipped(const std::string& folder) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+    if (e.path().extension() != ".yaml") continue;
+    std::ifstream in(e.path());
+    std::string text;
+    std::getline(in, text);
+    text = text.rfind("#", 0) == 0 ? text.substr(1) : "";
+    text.erase(0, text.find_first_not_of(' '));
+    if (text.size() > 78) text = text.substr(0, text.rfind(' ', 75)) + " ...";
+    out.emplace_back(e.path().stem().string(), text);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string names(const std::vector<std::pair<std::string, std::string>>& list) {
+  std::string s;
+  for (const auto& [name, text] : list)
+    s += (s.empty() ? "" : ", ") + name;
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"aimpc: adaptive interaction MPC for mobile manipulators"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("aimpc ") + AIMPC_VERSION);
+  app.option_defaults()->always_capture_default();
+  std::vector<std::pair<std::string, std::string>> scenarios, controllers, robots;
+  try {
+    scenarios = shipped(aimpc::config::configDirectory() + "/scenarios");
+    controllers = shipped(aimpc::config::configDirectory() + "/controllers");
+    robots = shipped(aimpc::sim::modelsDirectory() + "/robots");
+  } catch (const std::exception&) {  // no data folder: `aimpc list` says so
+  }
+  const std::string shipped_footer = "Shipped scenarios: " + names(scenarios) +
+                                     "\nControllers: none, " + names(controllers) +
+                                     "\nRobots: " + names(robots);
+  app.footer(shipped_footer);
+  auto* list_cmd = app.add_subcommand("list", "Print the shipped scenarios, controllers, robots");
   auto* bench = app.add_subcommand("bench", "Benchmarks printing JSON");
   bench->require_subcommand(1);
 
@@ -135,6 +182,7 @@ int main(int argc, char** argv) {
       ->required();
   run_cmd->add_flag("--overwrite", run.overwrite,
                     "replace an existing output folder (once the new one is complete)");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress line on the terminal");
   run_cmd->add_option("--video", run.video,
                       "also render the run headless into this MP4 (H.264; needs ffmpeg)");
   run_cmd->add_option("--video-fps", run.video_fps, "video frames per second of simulated time")
@@ -145,6 +193,39 @@ int main(int argc, char** argv) {
                       "scenario key over the file, KEY.PATH=VALUE (repeatable), e.g. "
                       "door.position_weight=1e3");
 
+  aimpc::apps::ViewOptions view;
+  auto* view_cmd = app.add_subcommand(
+      "view", "Run a scenario's closed loop live in a window (mouse camera, pause, push)");
+  view_cmd->add_option("--scenario", view.run.scenario, "NAME or FILE")->required();
+  view_cmd->add_option("--controller", view.run.controller, "none | pd | miac | mrac | FILE");
+  view_cmd->add_option("--profile", view.run.profile, "sim | hardware")
+      ->check(CLI::IsMember({"sim", "hardware"}));
+  view_cmd->add_option("--robot", view.run.robot, "robot description NAME or FILE");
+  view_cmd->add_option("--seed", view.run.seed, "random seed of the sensor noise");
+  view_cmd->add_option("--duration", view.run.duration, "simulated time [s]")
+      ->check(kFinite)
+      ->check(CLI::Range(1e-3, 3600.0));
+  view_cmd->add_option("--set", view.run.sets, "scenario key over the file, KEY.PATH=VALUE");
+  view_cmd->add_option("--max-time", view.max_time, "[s] simulated; end there (0 = never)")
+      ->check(kFinite)
+      ->check(CLI::Range(0.0, 3600.0));
+
+  aimpc::apps::ReplayOptions replay;
+  auto* replay_cmd = app.add_subcommand(
+      "replay", "Play an earlier run back from its log (no simulation) into an MP4 or a window");
+  replay_cmd->add_option("RUN_DIR", replay.run_dir, "the run's output folder")->required();
+  replay_cmd->add_option("--video", replay.video, "write this MP4");
+  replay_cmd->add_flag("--view", replay.view, "show it in a window");
+  replay_cmd->add_option("--video-fps", replay.video_fps, "frames per second of the run's time")
+      ->check(kFinite)
+      ->check(CLI::Range(1.0, 240.0));
+  replay_cmd->add_option("--video-size", replay.video_size, "WxH [px], even");
+  replay_cmd->add_option("--max-time", replay.max_time, "[s] of the run to play (0 = all)")
+      ->check(kFinite)
+      ->check(CLI::Range(0.0, 1e6));
+
+  run_cmd->footer(shipped_footer);
+  view_cmd->footer(shipped_footer);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -152,7 +233,20 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    if (list_cmd->parsed()) {
+      if (scenarios.empty()) throw std::runtime_error("no shipped scenarios found");
+      for (const auto& [title, list] :
+           {std::pair{"scenarios", &scenarios}, std::pair{"controllers", &controllers},
+            std::pair{"robots", &robots}}) {
+        fmt::print("{}:\n", title);
+        for (const auto& [name, text] : *list)
+          fmt::print("  {:<12} {}\n", name, text);
+      }
+      return 0;
+    }
     if (run_cmd->parsed()) return aimpc::apps::runCommand(run);
+    if (view_cmd->parsed()) return aimpc::apps::viewCommand(view);
+    if (replay_cmd->parsed()) return aimpc::apps::replayCommand(replay);
     if (bench_paper->parsed()) return aimpc::apps::benchPaper(paper);
     if (bench_faults->parsed()) return aimpc::apps::benchFaults(faults);
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));

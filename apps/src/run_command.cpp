@@ -1,6 +1,10 @@
 #include "run_command.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -91,9 +95,61 @@ void checkWorld(const sim::RunOptions& run, const std::string& scenario_file) {
 
 }  // namespace
 
+namespace {
+
+// An earlier run's effective_config.yaml given as the scenario: every setting comes from it
+// (run: profile, mode, seed, robot, scene file; scenario:, mpc:, controller:); --set keys are
+// scenario keys, --duration sets scenario.duration. The new effective configuration is the same
+// document again, so a run from it reproduces the first run.
+void prepareFromEffective(const RunCommandOptions& o, const std::string& file, sim::RunOptions& run,
+                          std::string& effective) {
+  std::vector<std::string> sets;
+  for (const std::string& s : o.sets)
+    sets.push_back("scenario." + s);
+  if (o.duration > 0) {
+    sets.push_back(fmt::format("scenario.duration={}", o.duration));
+    sets.push_back(fmt::format("run.duration={}", o.duration));
+  }
+  const config::YamlDocument doc = config::loadYamlFile(file, sets);
+  const config::YamlNode r = doc.root().child("run");
+  r.string("scenario_file");
+  const std::string robot_file = r.string("robot_file");
+  r.string("mpc_file");
+  const std::string scene_file = r.has("scene_file") ? r.string("scene_file") : "";
+  const std::string profile = r.choice("profile", {"sim", "hardware"});
+  const std::string mode = r.choice("mode", {"sync", "realtime"});
+  run.seed = static_cast<unsigned>(r.integer("seed", 0));
+  r.number("duration");
+  r.finish();
+  run.scenario = config::readScenario(doc.root().child("scenario"));
+  run.robot = config::loadRobotSpec(o.robot.empty() ? robot_file : o.robot);
+  run.mpc = config::readMpcSettings(doc.root().child("mpc"));
+  run.profile = sim::applyOverrides(sim::simProfile(profile), run.scenario.profile_overrides);
+  run.realtime = mode == "realtime";
+  run.truth_model = scene_file;
+  run.controller.reset();
+  if (doc.root().isMap("controller"))
+    run.controller = config::readController(doc.root().child("controller"), 0.001);
+  doc.root().finish();
+  checkWorld(run, file);
+  effective = "# aimpc run: the configuration this run used, defaults applied\n" +
+              config::effectiveYaml(doc);
+}
+
+bool isEffectiveConfig(const std::string& file) {
+  const config::YamlDocument doc = config::loadYamlFile(file);
+  return doc.root().isMap("run") && doc.root().isMap("scenario");
+}
+
+}  // namespace
+
 void prepareRun(const RunCommandOptions& o, sim::RunOptions& run, std::string& effective) {
   const std::string scenario_file = config::scenarioPath(o.scenario);
-  const config::YamlDocument sdoc = config::loadYamlFile(scenario_file, o.sets);
+  if (isEffectiveConfig(scenario_file))
+    return prepareFromEffective(o, scenario_file, run, effective);
+  std::vector<std::string> sets = o.sets;  // --duration as a key, so the effective scenario has it
+  if (o.duration > 0) sets.push_back(fmt::format("duration={}", o.duration));
+  const config::YamlDocument sdoc = config::loadYamlFile(scenario_file, sets);
   run.scenario = config::readScenario(sdoc.root());
   const std::string robot = o.robot.empty() ? run.scenario.robot : o.robot;
   run.robot = config::loadRobotSpec(robot);
@@ -140,6 +196,35 @@ void parseVideoSize(const std::string& text, int& width, int& height) {
     throw std::invalid_argument("--video-size '" + text +
                                 "': expected WxH in pixels, each even and in [16, 4096]");
 }
+
+namespace {
+
+// The progress line of `aimpc run` on a terminal: simulated time, tilt and mode, rewritten in
+// place at most once per wall second (stderr, so stdout keeps only the result line).
+class ProgressLine : public sim::EpisodeObserver {
+ public:
+  explicit ProgressLine(double end) : end_(end) {}
+  ~ProgressLine() override {
+    if (printed_) std::fputs("\r\033[K", stderr);
+  }
+  void tick(const sim::EpisodeTick& tick, sim::World&,
+            const control::WholeBodyController& controller) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::seconds(1)) return;
+    last_ = now;
+    printed_ = true;
+    fmt::print(stderr, "\r\033[K  t = {:.1f} / {:.1f} s, tilt {:.1f} deg, {}", tick.time, end_,
+               tick.tilt_deg, control::toString(controller.mode()));
+    std::fflush(stderr);
+  }
+
+ private:
+  double end_;
+  bool printed_ = false;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
 
 int runToFolder(const sim::RunOptions& run_options, const std::string& effective,
                 const std::string& dir, sim::RunSummary& summary, std::string& error,
@@ -231,9 +316,15 @@ int runCommand(const RunCommandOptions& o) {
       return 2;
     }
   }
+  std::optional<ProgressLine> progress;
+  if (!o.quiet && ::isatty(STDERR_FILENO)) {
+    progress.emplace(run.scenario.settle_time + run.scenario.duration);
+    run.observers.push_back(&*progress);
+  }
   sim::RunSummary summary;
   int code = runToFolder(run, effective, folder->staging().string(), summary, error,
                          folder->path().string(), video ? &*video : nullptr);
+  progress.reset();
   if (code == 2) {  // nothing ran: the staging folder goes with `folder`
     fmt::print(stderr, "aimpc run: {}\n", error);
     return 2;

@@ -37,6 +37,8 @@ struct RunCommandOptions {
   std::string video;
   double video_fps = 30.0;
   std::string video_size = "640x480";
+  // No progress line (it is printed on stderr only when stderr is a terminal).
+  bool quiet = false;
 };
 
 // "WxH" [px] -> width, height; throws std::invalid_argument naming the text (each side even, in

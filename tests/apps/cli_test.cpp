@@ -200,6 +200,78 @@ TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {
 }  // namespace
 
 namespace {
+// An earlier run's effective_config.yaml is a scenario: `aimpc run` accepts it and reproduces
+// the run byte for byte, --set and --duration included (a door handle moved by --set, MRAC).
+TEST(Cli, EffectiveConfigIsAScenarioThatReproducesTheRunByteForByte) {
+  const UniqueTempDir dir("cli_effective");
+  const fs::path first = dir / "first", again = dir / "again";
+  const Result a = aimpc(
+      "run --scenario door_light --controller mrac --duration 0.6 --set "
+      "door.scene.handle_height=1.1 --set door.handle_height=1.1 --out " +
+      first.string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  const Result b = aimpc("run --scenario " + (first / "effective_config.yaml").string() +
+                         " --out " + again.string());
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string log = readFile(first / "log.csv");
+  EXPECT_GT(log.size(), 10000u);
+  EXPECT_TRUE(log == readFile(again / "log.csv")) << "the log differs";
+  const std::string effective = readFile(again / "effective_config.yaml");
+  EXPECT_NE(effective.find("handle_height: 1.1"), std::string::npos) << effective;
+  EXPECT_NE(effective.find("controller:"), std::string::npos);
+  // a misspelled key in it is reported with its key path
+  UniqueTempDir bad("cli_effective_bad");
+  std::string text = readFile(first / "effective_config.yaml");
+  text.replace(text.find("  profile:"), 10, "  profiel:");
+  const Result c =
+      aimpc("run --scenario " + bad.write("e.yaml", text) + " --out " + (bad / "o").string());
+  EXPECT_EQ(c.code, 2) << c.output;
+  EXPECT_NE(c.output.find("profile"), std::string::npos) << c.output;
+}
+
+// `aimpc replay` rebuilds an earlier run's world and plays its log into an MP4 of the run's
+// duration; a folder that is not a run is refused by name.
+TEST(Cli, ReplayPlaysAnEarlierRunIntoAnMp4) {
+  const UniqueTempDir dir("cli_replay");
+  const fs::path out = dir / "run", video = dir / "replay.mp4";
+  ASSERT_EQ(aimpc("run --scenario door_light --duration 0.4 --out " + out.string()).code, 0);
+  const Result r =
+      aimpc("replay " + out.string() + " --video " + video.string() + " --video-size 160x120");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("frames"), std::string::npos) << r.output;
+  ASSERT_TRUE(fs::exists(video));
+  FILE* p = popen(
+      ("ffprobe -v error -show_entries format=duration -of default=nw=1:nk=1 " + video.string())
+          .c_str(),
+      "r");
+  char buf[64] = {0};
+  ASSERT_NE(fgets(buf, sizeof buf, p), nullptr);
+  pclose(p);
+  EXPECT_NEAR(std::atof(buf), 2.4, 0.05) << "settle 2 s + 0.4 s";  // door_light settles 2 s
+  const Result bad = aimpc("replay " + dir.path().string() + " --video " + video.string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("is not a run folder"), std::string::npos) << bad.output;
+}
+
+// `aimpc view` under a virtual X server: it opens its window, draws frames and ends after
+// --max-time.
+TEST(Cli, ViewOpensDrawsFramesAndQuitsAfterMaxTime) {
+  const std::string cmd = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(AIMPC_BINARY) +
+                          " view --scenario balance --max-time 1.5 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+    out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  const std::size_t at = out.find(" frames drawn");
+  ASSERT_NE(at, std::string::npos) << out;
+  const std::size_t start = out.rfind(' ', at - 1);
+  EXPECT_GT(std::stoi(out.substr(start + 1, at - start - 1)), 5) << out;
+  EXPECT_NE(out.find("after 1.50 s simulated"), std::string::npos) << out;
+}
+
 TEST(Cli, EveryLogRowHasAsManyFieldsAsTheHeader) {
   const UniqueTempDir dir("cli_columns");
   const fs::path out = dir / "out";

@@ -47,6 +47,8 @@ class SceneRenderer {
                     const mjvCamera* camera, const mjvPerturb* perturb);
 
   const mjModel* model() const { return model_; }
+  // The follow camera as of the last frame (the viewer's start for its mouse camera).
+  const mjvCamera& followCamera() const { return follow_; }
   const mjvOption& option() const { return option_; }
   mjvScene& scene() { return scene_; }
 
