@@ -57,7 +57,8 @@ set(AIMPC_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
 # links fail), so that build/bin/aimpc and the tests find them as an installed binary does.
 set(AIMPC_BUILD_DATADIR ${CMAKE_BINARY_DIR}/${AIMPC_INSTALL_DATADIR})
 file(MAKE_DIRECTORY ${AIMPC_BUILD_DATADIR}/scripts)
-set(AIMPC_PLOT_SCRIPTS scripts/plot_paper.py scripts/plot_ablation.py)
+set(AIMPC_PLOT_SCRIPTS scripts/plot_paper.py scripts/plot_ablation.py scripts/plot_run.py
+  scripts/report.py scripts/aimpc_log.py)
 foreach(link models config ${AIMPC_PLOT_SCRIPTS})
   set(target ${CMAKE_CURRENT_SOURCE_DIR}/${link})
   if(IS_SYMLINK ${AIMPC_BUILD_DATADIR}/${link} OR NOT EXISTS ${AIMPC_BUILD_DATADIR}/${link})

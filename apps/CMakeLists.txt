@@ -11,6 +11,6 @@ target_link_libraries(aimpc_app_output PRIVATE fmt::fmt)
 set_target_properties(aimpc_app_output PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(aimpc src/main.cpp src/bench_dynamics.cpp src/bench_mpc.cpp src/bench_paper.cpp
-  src/bench_faults.cpp src/run_command.cpp)
+  src/bench_faults.cpp src/run_command.cpp src/plot_command.cpp src/python_script.cpp)
 target_link_libraries(aimpc PRIVATE aimpc_paper_targets aimpc_app_output aimpc::config aimpc::mpc
   aimpc::sim aimpc::model CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages aimpc needs to build, test and plot. Idempotent: packages
+# Installs the Debian 12 packages aimpc needs to build, test and plot (chromium: the report's
+# browser test, tests/apps/report_browser_test.py). Idempotent: packages
 # already present are left alone; apt is called only when something is missing.
 # Runs as root, or through sudo when available.
 set -euo pipefail
@@ -10,7 +11,8 @@ packages=(
   libmujoco-dev libqhull-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy python3-pil
+  chromium
 )
 
 missing=()

@@ -15,10 +15,9 @@ import json
 import os
 import sys
 
-import matplotlib
+import aimpc_log
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = aimpc_log.require_matplotlib()
 
 CONTROLLERS = [("none", "MPC alone", "C7"), ("pd", "PD", "C0"), ("miac", "MIAC", "C1"),
                ("mrac", "MRAC", "C2")]
@@ -64,14 +63,7 @@ def main(out):
         ax.set_ylabel("height RMSE [mm]" if scenario == "lift" else "door-angle RMSE [deg]")
         ax.set_title(title)
         ax.grid(True, alpha=0.3)
-    handles, labels = axes[0][0].get_legend_handles_labels()
-    for ax in axes[0][1:]:
-        for h, l in zip(*ax.get_legend_handles_labels()):
-            if l not in labels:
-                handles.append(h)
-                labels.append(l)
-    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8)
-    fig.tight_layout(rect=(0, 0.16, 1, 1))
+    aimpc_log.legend_below(fig, axes[0], ncol=4, top=1.0, fontsize=8)
     path = os.path.join(out, "fig_ablation.png")
     fig.savefig(path, dpi=110)
     print("wrote", path)

@@ -206,28 +206,33 @@ nlohmann::json caseJson(const Case& c) {
                       {"action", e.action},
                       {"value", e.value},
                       {"limit", e.limit}});
-  return {{"name", c.name},
-          {"group", c.group},
-          {"scenario", c.scenario},
-          {"controller", c.controller},
-          {"sets", c.sets},
-          {"expected", expectText(c.expect)},
-          {"outcome", c.outcome},
-          {"expectation_met", expectationMet(c)},
-          {"fault", s.fault},
-          {"error", c.error},
-          {"max_tilt_deg", s.max_tilt_deg},
-          {"grasp_force_max_n", s.grasp_force_max},
-          {"door_rmse_true_deg", s.door_rmse_true_deg},
-          {"door_final_error_true_deg", s.door_final_error_true_deg},
-          {"lift_final_error_m", s.lift_final_error},
-          {"final_mode", s.final_mode},
-          {"safety",
-           {{"aborted", s.safety_aborted},
-            {"reason", s.safety_reason},
-            {"events", events},
-            {"events_seen", s.safety_events_seen}}},
-          {"wall_s", c.wall}};
+  nlohmann::json j = {{"name", c.name},
+                      {"group", c.group},
+                      {"scenario", c.scenario},
+                      {"controller", c.controller},
+                      {"sets", c.sets},
+                      {"expected", expectText(c.expect)},
+                      {"outcome", c.outcome},
+                      {"expectation_met", expectationMet(c)},
+                      {"fault", s.fault},
+                      {"error", c.error},
+                      {"max_tilt_deg", s.max_tilt_deg},
+                      {"final_mode", s.final_mode},
+                      {"safety",
+                       {{"aborted", s.safety_aborted},
+                        {"reason", s.safety_reason},
+                        {"events", events},
+                        {"events_seen", s.safety_events_seen}}},
+                      {"wall_s", c.wall}};
+  // the metrics that apply to the case, as in its own summary.json
+  const sim::ApplicableMetrics a = sim::applicableMetrics(c.run, s);
+  if (a.grasp_force) j["grasp_force_max_n"] = s.grasp_force_max;
+  if (a.door) {
+    j["door_rmse_true_deg"] = s.door_rmse_true_deg;
+    j["door_final_error_true_deg"] = s.door_final_error_true_deg;
+  }
+  if (a.lift) j["lift_final_error_m"] = s.lift_final_error;
+  return j;
 }
 
 bool writeText(const fs::path& file, const std::string& text) {

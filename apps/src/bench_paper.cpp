@@ -1,9 +1,6 @@
 #include "bench_paper.h"
 
 #include <fmt/format.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,7 +11,6 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "aimpc/config/mpc_settings.h"
 #include "aimpc/config/scenario.h"
@@ -22,10 +18,9 @@
 #include "job_pool.h"
 #include "output.h"
 #include "paper_targets.h"
+#include "python_script.h"
 #include "run_command.h"
 #include "stop_signal.h"
-
-extern char** environ;
 
 namespace aimpc::apps {
 namespace {
@@ -350,15 +345,21 @@ Json runJson(const Job& j) {
   r["folder"] = fs::path(j.command.out).filename().string();
   r["exit_code"] = j.code;
   r["failure"] = failure(j);
+  // the metrics that apply to the run, as in its own summary.json
+  const sim::ApplicableMetrics a = sim::applicableMetrics(j.run, s);
   r["max_tilt_deg"] = s.max_tilt_deg;
-  r["door_rmse_estimated_deg"] = s.door_rmse_estimated_deg;
-  r["door_rmse_true_deg"] = s.door_rmse_true_deg;
-  r["door_final_error_estimated_deg"] = s.door_final_error_estimated_deg;
-  r["door_final_error_true_deg"] = s.door_final_error_true_deg;
-  r["door_max_angle_deg"] = s.door_max_angle_deg;
-  r["lift_rmse_m"] = s.lift_rmse;
-  r["lift_final_error_m"] = s.lift_final_error;
-  r["grasp_force_mean_n"] = s.grasp_force_mean;
+  if (a.door) {
+    r["door_rmse_estimated_deg"] = s.door_rmse_estimated_deg;
+    r["door_rmse_true_deg"] = s.door_rmse_true_deg;
+    r["door_final_error_estimated_deg"] = s.door_final_error_estimated_deg;
+    r["door_final_error_true_deg"] = s.door_final_error_true_deg;
+    r["door_max_angle_deg"] = s.door_max_angle_deg;
+  }
+  if (a.lift) {
+    r["lift_rmse_m"] = s.lift_rmse;
+    r["lift_final_error_m"] = s.lift_final_error;
+  }
+  if (a.grasp_force) r["grasp_force_mean_n"] = s.grasp_force_mean;
   r["mpc_p50_ms"] = s.solve_ms_p50;
   r["mpc_p99_ms"] = s.solve_ms_p99;
   r["mpc_max_ms"] = s.solve_ms_max;
@@ -372,47 +373,17 @@ std::string dump(const Json& j) {
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-// Waits for the child; after a stop signal it is asked to end (SIGTERM), then made to (SIGKILL
-// after 5 s). Returns its wait status (-1 when it could not be waited for).
-int waitForChild(pid_t pid) {
-  int status = -1;
-  std::optional<Clock::time_point> terminated;
-  for (;;) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) return status;
-    if (r < 0 && errno != EINTR) return -1;
-    if (stopRequested() && !terminated) {
-      kill(pid, SIGTERM);
-      terminated = Clock::now();
-    }
-    if (terminated && Clock::now() - *terminated > std::chrono::seconds(5)) {
-      kill(pid, SIGKILL);
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-      }
-      return status;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-}
-
-// scripts/NAME.py DIR through Debian's python3 (python3-matplotlib), without a shell; messages
-// name `shown` for DIR. A stop signal ends it.
-void plot(const std::string& name, const std::string& dir, const std::string& shown) {
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string script = config::scriptsDirectory() + "/" + name + ".py";
-  std::vector<char*> argv{const_cast<char*>(python.c_str()), const_cast<char*>(script.c_str()),
-                          const_cast<char*>(dir.c_str()), nullptr};
-  pid_t pid;
-  int status = -1;
-  if (posix_spawnp(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ) == 0)
-    status = waitForChild(pid);
-  if (stopRequested())
-    fmt::print(stderr, "aimpc bench paper: stopped; the figures of {} were not made\n", shown);
-  else if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+// scripts/NAME.py DIR (python_script.h); messages name `shown` for DIR. A stop signal ends it.
+void plot(const std::string& name, const std::string& dir, const std::string& shown,
+          const char* what) {
+  const ScriptResult r = runScript(name, {dir});
+  if (r.stopped)
+    fmt::print(stderr, "aimpc bench paper: stopped; the {} of {} were not made\n", what, shown);
+  else if (!r.ok())
     fmt::print(stderr,
-               "aimpc bench paper: the figures of {} were not made ({} {} failed); the tables "
-               "and runs are written\n",
-               shown, python, script);
+               "aimpc bench paper: the {} of {} were not made ({} {} failed{}); the tables and "
+               "runs are written\n",
+               what, shown, r.python, r.script, r.start_error.empty() ? "" : ": " + r.start_error);
 }
 
 }  // namespace
@@ -490,7 +461,8 @@ int benchPaper(const BenchPaperOptions& o) {
   table += "\n## Targets (judged on the worst seed)\n\n| target | met | detail |\n|---|---|---|\n";
   for (const Target& t : targets) {
     all_pass = all_pass && t.pass;
-    table += fmt::format("| {} | {} | {} |\n", t.name, t.pass ? "yes" : "**no**", t.detail);
+    table += fmt::format("| {} | {} | {} |\n", replace(t.name, "|", "\\|"),  // |x| in a cell
+                         t.pass ? "yes" : "**no**", replace(t.detail, "|", "\\|"));
   }
   if (o.ablation) table += ablationTable(jobs);
 
@@ -521,16 +493,18 @@ int benchPaper(const BenchPaperOptions& o) {
 
   fmt::print("\n{}", table);
   std::fflush(stdout);
-  const auto figures = [&](const std::string& name, const std::string& sub) {
+  const auto figures = [&](const std::string& name, const std::string& sub, const char* what) {
     if (stopRequested()) return;
     const auto in = [&](const fs::path& dir) { return (sub.empty() ? dir : dir / sub).string(); };
-    plot(name, in(base), in(folder->path()));
+    plot(name, in(base), in(folder->path()), what);
   };
   if (o.plots) {
-    figures("plot_paper", "");
-    if (o.paper_like) figures("plot_paper", "paperlike");
-    if (o.ablation) figures("plot_ablation", "");
+    figures("plot_paper", "", "figures");
+    if (o.paper_like) figures("plot_paper", "paperlike", "figures");
+    if (o.ablation) figures("plot_ablation", "", "figures");
   }
+  // report.html: the tables, targets, figures and videos of the folder (scripts/report.py)
+  figures("report", "", "report (report.html)");
   try {
     folder->commit();
   } catch (const WriteError& e) {

@@ -4,6 +4,7 @@
 //             [--duration S] [--mpc-config FILE] [--scene-file FILE] --out DIR [--overwrite]
 //   aimpc bench mpc [--problem ballbot-manipulator|ballbot-environment|ballbot-base] ...
 //   aimpc bench paper [--out DIR] [--overwrite] ...
+//   aimpc plot RUN_DIR
 // Exit codes: 0 success, 1 task failure or a file not written, 2 bad input or setup (nothing
 // written), 130 / 143 stopped by SIGINT / SIGTERM (the output so far kept, marked interrupted).
 #include <fmt/format.h>
@@ -17,6 +18,7 @@
 #include "bench_faults.h"
 #include "bench_mpc.h"
 #include "bench_paper.h"
+#include "plot_command.h"
 #include "run_command.h"
 
 namespace {
@@ -139,6 +141,10 @@ int main(int argc, char** argv) {
                       "scenario key over the file, KEY.PATH=VALUE (repeatable), e.g. "
                       "door.position_weight=1e3");
 
+  std::string plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "Draw one run's figures into its folder");
+  plot_cmd->add_option("RUN_DIR", plot_dir, "an `aimpc run --out` folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -147,6 +153,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (run_cmd->parsed()) return aimpc::apps::runCommand(run);
+    if (plot_cmd->parsed()) return aimpc::apps::plotCommand(plot_dir);
     if (bench_paper->parsed()) return aimpc::apps::benchPaper(paper);
     if (bench_faults->parsed()) return aimpc::apps::benchFaults(faults);
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));

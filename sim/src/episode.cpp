@@ -36,6 +36,25 @@ control::ControllerConfig controllerConfig(
   return c;
 }
 
+ApplicableMetrics applicableMetrics(const RunOptions& o, const RunSummary& r) {
+  const TaskType t = o.scenario.task;
+  ApplicableMetrics a;
+  a.tilt = r.mobile_base;
+  a.drift =
+      r.mobile_base && (t == TaskType::kBalance || t == TaskType::kReach || t == TaskType::kLift);
+  a.drive = t == TaskType::kDrive;
+  a.ee_tracking =
+      t == TaskType::kReach || t == TaskType::kPush || t == TaskType::kDoor || t == TaskType::kLift;
+  a.grasp_force = t == TaskType::kPush || t == TaskType::kDoor;
+  a.door = t == TaskType::kDoor;
+  a.lift = t == TaskType::kLift;
+  a.environment = o.controller != nullptr;
+  a.disturbance = !o.scenario.disturbance_force.isZero(0.0);
+  a.mpc_restarts = !o.realtime;
+  a.mpc_not_started = o.realtime;
+  return a;
+}
+
 RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timing) {
   using Clock = std::chrono::steady_clock;
   const Scenario& sc = o.scenario;
@@ -56,8 +75,9 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   control::SensorReadings faulty_readings;
   control::Command faulty_command;
   RunSummary r;
+  r.mobile_base = robot.hasOmniwheels();
   EpisodeMetrics metrics(sc, robot, config.grasp_frame, r);
-  Recorder recorder(robot, o.realtime, log, timing);
+  Recorder recorder(robot, o.realtime, sc.settle_time, log, timing);
   recorder.writeHeaders();
 
   const double dt = world.timestep();

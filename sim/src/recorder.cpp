@@ -4,36 +4,69 @@
 
 namespace aimpc::sim {
 
-Recorder::Recorder(const model::RobotModel& planning, bool realtime, std::ostream& log,
-                   std::ostream& timing)
-    : planning_(planning), realtime_(realtime), log_(log), timing_(timing) {}
+// The logged codes are the enum's values (docs/log-format.md): they must not move.
+static_assert(static_cast<int>(solver::SlqStatus::kConverged) == 0 &&
+              static_cast<int>(solver::SlqStatus::kIterationLimit) == 1 &&
+              static_cast<int>(solver::SlqStatus::kNoDescent) == 2 &&
+              static_cast<int>(solver::SlqStatus::kNonFinite) == 3 &&
+              static_cast<int>(solver::SlqStatus::kRegularizationLimit) == 4);
+
+int mpcStatusCode(solver::SlqStatus status) {
+  return static_cast<int>(status);
+}
+
+std::string positionUnit(const model::DofDescription& dof) {
+  return dof.type == model::JointType::kPrismatic ? "m" : "rad";
+}
+
+std::string rateUnit(const model::DofDescription& dof) {
+  return positionUnit(dof) + "_s";
+}
+
+std::string inputUnit(const model::RobotModel& planning, int k) {
+  const model::InputDescription& in = planning.input(k);
+  const bool slide = in.kind == model::InputKind::kJoint &&
+                     planning.dof(in.index).type == model::JointType::kPrismatic;
+  return slide ? "n" : "nm";
+}
+
+Recorder::Recorder(const model::RobotModel& planning, bool realtime, double settle_time,
+                   std::ostream& log, std::ostream& timing)
+    : planning_(planning),
+      realtime_(realtime),
+      settle_time_(settle_time),
+      log_(log),
+      timing_(timing) {}
 
 void Recorder::writeHeaders() {
   const int nv = planning_.nv(), nu = planning_.nu();
-  log_ << "time";
-  for (int i = 0; i < nv; ++i)
-    log_ << ",q_" << planning_.dof(i).name;
-  for (int i = 0; i < nv; ++i)
-    log_ << ",v_" << planning_.dof(i).name;
-  for (int i = 0; i < nv; ++i)
-    log_ << ",ref_q_" << planning_.dof(i).name;
-  for (int i = 0; i < nv; ++i)
-    log_ << ",ref_v_" << planning_.dof(i).name;
-  for (int k = 0; k < nu; ++k)
-    log_ << ",u_" << planning_.input(k).name;
-  for (int k = 0; k < nu; ++k)
-    log_ << ",tau_meas_" << planning_.input(k).name;
-  log_ << ",ee_x,ee_y,ee_z,ee_ref_x,ee_ref_y,ee_ref_z,tilt_deg,mpc_status"
-       << ",f_ee_x,f_ee_y,f_ee_z,env_mass,env_damping,env_stiffness,env_static_force"
-       << ",term_feedback,term_adaptive,force_est_x,force_est_y,force_est_z"
-       << ",grasp_force_x,grasp_force_y,grasp_force_z,door_ref_deg,door_est_deg,door_true_deg,door_"
-          "remaining_s";
-  for (int i = 0; i < nv; ++i)
-    log_ << ",est_q_" << planning_.dof(i).name;
-  for (int i = 0; i < nv; ++i)
-    log_ << ",est_v_" << planning_.dof(i).name;
+  // prefix<dof>_<unit> for every dof, positions or rates
+  const auto dofs = [&](const char* prefix, bool rate) {
+    for (int i = 0; i < nv; ++i)
+      log_ << ',' << prefix << planning_.dof(i).name << '_'
+           << (rate ? rateUnit(planning_.dof(i)) : positionUnit(planning_.dof(i)));
+  };
+  const auto inputs = [&](const char* prefix) {
+    for (int k = 0; k < nu; ++k)
+      log_ << ',' << prefix << planning_.input(k).name << '_' << inputUnit(planning_, k);
+  };
+  log_ << "time_s,task_time_s";
+  dofs("q_", false);
+  dofs("v_", true);
+  dofs("ref_q_", false);
+  dofs("ref_v_", true);
+  inputs("u_");
+  inputs("tau_meas_");
+  log_ << ",ee_x_m,ee_y_m,ee_z_m,ee_ref_x_m,ee_ref_y_m,ee_ref_z_m,tilt_deg,mpc_status"
+       << ",f_ee_x_n,f_ee_y_n,f_ee_z_n,env_mass_kg,env_damping_ns_per_m,env_stiffness_n_per_m"
+       << ",env_static_force_n,term_feedback_n,term_adaptive_n"
+       << ",force_est_x_n,force_est_y_n,force_est_z_n"
+       << ",grasp_force_x_n,grasp_force_y_n,grasp_force_z_n"
+       << ",door_ref_deg,door_est_deg,door_true_deg,door_remaining_s";
+  dofs("est_q_", false);
+  dofs("est_v_", true);
   log_ << ",policy_age_s,safety,mode\n";
-  timing_ << "time,solve_ms,status,iterations,cost\n";
+  timing_ << "time_s,solve_ms,status,iterations,cost\n";
   log_.precision(9);
   timing_.precision(9);
 }
@@ -44,7 +77,7 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
   const control::ControllerDiagnostics& d = controller.diagnostics();
   const Eigen::VectorXd& applied = world.appliedTorque();
   const Eigen::VectorXd& measured = world.measuredTorque();
-  log_ << t;
+  log_ << t << ',' << t - settle_time_;
   for (int i = 0; i < x.size(); ++i)
     log_ << ',' << x[i];
   for (int i = 0; i < d.reference.size(); ++i)
@@ -56,7 +89,7 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
   const Eigen::Vector3d& r = d.ee_reference;
   const model::EnvironmentParameters& e = d.environment;
   log_ << ',' << ee.x() << ',' << ee.y() << ',' << ee.z() << ',' << r.x() << ',' << r.y() << ','
-       << r.z() << ',' << tilt << ',' << (realtime_ ? "async" : last_status_);
+       << r.z() << ',' << tilt << ',' << (realtime_ ? kMpcStatusAsync : last_status_);
   log_ << ',' << e.virtual_force.x() << ',' << e.virtual_force.y() << ',' << e.virtual_force.z()
        << ',' << e.mass << ',' << e.damping << ',' << e.stiffness << ',' << e.static_force << ','
        << d.terms.feedback << ',' << d.terms.adaptive << ',' << d.force_applied.x() << ','
@@ -70,7 +103,7 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
 }
 
 void Recorder::timingRow(const control::MpcUpdateInfo& u) {
-  last_status_ = solver::toString(u.status);
+  last_status_ = mpcStatusCode(u.status);
   timing_ << u.time << ',' << u.solve_ms << ',' << last_status_ << ',' << u.iterations << ','
           << u.cost << '\n';
 }
@@ -83,6 +116,7 @@ void Recorder::flush() {
 std::string summaryJson(const RunOptions& o, const RunSummary& r) {
   using Json = nlohmann::ordered_json;  // the keys in the order below
   const auto vec3 = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
+  const ApplicableMetrics a = applicableMetrics(o, r);
   Json j;
   j["scenario"] = o.scenario.name;
   j["robot"] = o.robot.name;
@@ -95,36 +129,45 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
   j["interrupted"] = r.interrupted;
   j["fault"] = r.fault;
   j["final_mode"] = r.final_mode;
-  j["max_tilt_deg"] = r.max_tilt_deg;
+  if (a.tilt) j["max_tilt_deg"] = r.max_tilt_deg;
   j["sim_warnings"] = r.sim_warnings;
   j["mpc_solve_ms"] = {{"p50", r.solve_ms_p50}, {"p99", r.solve_ms_p99}, {"max", r.solve_ms_max}};
   j["mpc_updates"] = r.mpc_updates;
   j["mpc_failures"] = r.mpc_failures;
-  j["mpc_restarts"] = r.mpc_restarts;
+  if (a.mpc_restarts) j["mpc_restarts"] = r.mpc_restarts;
   j["overruns"] = r.overruns;
-  j["mpc_updates_not_started"] = r.mpc_not_started;
+  if (a.mpc_not_started) j["mpc_updates_not_started"] = r.mpc_not_started;
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
   j["real_time_factor"] = r.real_time_factor;
   j["settle_time_s"] = o.scenario.settle_time;
-  j["settle_max_tilt_deg"] = r.settle_max_tilt_deg;
-  j["settle_drift_m"] = r.settle_drift;
-  j["drift_m"] = r.drift;
-  j["final_error_m"] = r.final_error;
-  j["overshoot_m"] = r.overshoot;
-  j["ee_rmse_m"] = r.ee_rmse;
-  j["ee_max_error_m"] = r.ee_max_error;
-  j["estimate_ball_error_m"] = r.estimate_ball_error;
-  j["estimate_ball_rate_error_m_s"] = r.estimate_ball_rate_error;
+  if (a.tilt) {
+    j["settle_max_tilt_deg"] = r.settle_max_tilt_deg;
+    j["settle_drift_m"] = r.settle_drift;
+  }
+  if (a.drift) j["drift_m"] = r.drift;
+  if (a.drive) {
+    j["final_error_m"] = r.final_error;
+    j["overshoot_m"] = r.overshoot;
+  }
+  if (a.ee_tracking) {
+    j["ee_rmse_m"] = r.ee_rmse;
+    j["ee_max_error_m"] = r.ee_max_error;
+  }
+  if (a.tilt) {
+    j["estimate_ball_error_m"] = r.estimate_ball_error;
+    j["estimate_ball_rate_error_m_s"] = r.estimate_ball_rate_error;
+  }
   j["ee_force_estimate_n"] = vec3(r.ee_force_estimate);
-  j["ee_force_applied_n"] = vec3(r.ee_force_applied);
+  if (a.disturbance) j["ee_force_applied_n"] = vec3(r.ee_force_applied);
   j["controller"] = o.controller ? o.controller->name() : "none";
   const model::EnvironmentParameters& e = r.environment;
-  j["environment"] = {{"mass", e.mass},
-                      {"damping", e.damping},
-                      {"stiffness", e.stiffness},
-                      {"static_force", e.static_force},
-                      {"virtual_force", vec3(e.virtual_force)}};
+  if (a.environment)
+    j["environment"] = {{"mass", e.mass},
+                        {"damping", e.damping},
+                        {"stiffness", e.stiffness},
+                        {"static_force", e.static_force},
+                        {"virtual_force", vec3(e.virtual_force)}};
   Json events = Json::array();
   for (const RunSummary::SafetyEvent& ev : r.safety_events)
     events.push_back({{"time_s", ev.time},
@@ -137,8 +180,9 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
                  {"events", events},
                  {"events_seen", r.safety_events_seen}};
   // task-specific metrics
-  j["grasp_force_n"] = {{"mean", r.grasp_force_mean}, {"max", r.grasp_force_max}};
-  if (o.scenario.task == TaskType::kDoor)
+  if (a.grasp_force)
+    j["grasp_force_n"] = {{"mean", r.grasp_force_mean}, {"max", r.grasp_force_max}};
+  if (a.door)
     j["door"] = {{"rmse_estimated_deg", r.door_rmse_estimated_deg},
                  {"rmse_true_deg", r.door_rmse_true_deg},
                  {"final_error_estimated_deg", r.door_final_error_estimated_deg},
@@ -147,8 +191,7 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
                  {"frame_contact", r.frame_contact},
                  {"yaw_estimated_deg", r.door_yaw_estimated_deg},
                  {"yaw_true_deg", o.scenario.door_overrides.yaw * 180.0 / M_PI}};
-  if (o.scenario.task == TaskType::kLift)
-    j["lift"] = {{"height_rmse_m", r.lift_rmse}, {"final_error_m", r.lift_final_error}};
+  if (a.lift) j["lift"] = {{"height_rmse_m", r.lift_rmse}, {"final_error_m", r.lift_final_error}};
   // non-finite numbers become null; text that is not UTF-8 is replaced, never thrown on
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

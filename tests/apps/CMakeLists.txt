@@ -8,3 +8,13 @@ aimpc_add_test(apps_data_safety_test SOURCES data_safety_test.cpp
 target_compile_definitions(apps_data_safety_test PRIVATE AIMPC_BINARY="$<TARGET_FILE:aimpc>"
                                                          AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
 add_dependencies(apps_data_safety_test aimpc)
+
+# The experiment report (scripts/report.py) in headless Chromium: Debian's chromium, python3 with
+# python3-matplotlib and python3-pil (tests/apps/report_browser_test.py).
+find_program(AIMPC_TEST_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT AIMPC_TEST_PYTHON)
+  set(AIMPC_TEST_PYTHON python3)
+endif()
+add_test(NAME ReportInChromium.TableImagesAndScreenshot
+  COMMAND ${AIMPC_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+          ${PROJECT_SOURCE_DIR}/scripts/report.py chromium)

@@ -179,11 +179,11 @@ TEST(Cli, GoodRunWritesItsFilesAndExitsZero) {
   for (const char* key : {"\"fell\": false", "\"max_tilt_deg\"", "\"sim_warnings\": []",
                           "\"mpc_solve_ms\"", "\"overruns\"", "\"real_time_factor\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
-  // log.csv: time first, strictly increasing.
+  // log.csv: time first, strictly increasing, then the task time.
   std::istringstream log(readFile(out / "log.csv"));
   std::string line;
   std::getline(log, line);
-  EXPECT_EQ(line.rfind("time,", 0), 0u);
+  EXPECT_EQ(line.rfind("time_s,task_time_s,q_ball_x_m,", 0), 0u) << line;
   double last = -1.0;
   int rows = 0;
   while (std::getline(log, line)) {
@@ -247,7 +247,7 @@ TEST(CliRobot, RobotFlagRunsTheSecondRobot) {
   EXPECT_EQ(r.code, 0) << r.output;
   const std::string summary = readFile(dir / "out" / "summary.json");
   EXPECT_NE(summary.find("\"robot\": \"arm4\""), std::string::npos) << summary;
-  EXPECT_NE(readFile(dir / "out" / "log.csv").find(",q_wrist_pitch,"), std::string::npos);
+  EXPECT_NE(readFile(dir / "out" / "log.csv").find(",q_wrist_pitch_rad,"), std::string::npos);
 }
 
 // A robot description is strict like every other file: a misspelled key names file, line and
@@ -397,6 +397,59 @@ TEST(Cli, BenchMpcDoorTimesTheDoorTasksProblem) {
   EXPECT_GT(jsonNumber(r.output, "p50"), 0.0) << r.output;
   EXPECT_NE(r.output.find("\"two_threads\": {\"update_us\""), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("\"task_succeeded\": false"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// `aimpc plot RUN_DIR` on a short door run: the six figures of scripts/plot_run.py are PNGs in
+// the run's folder.
+TEST(CliPlot, DrawsOneRunsFiguresIntoItsFolder) {
+  const UniqueTempDir dir("cli_plot");
+  const fs::path out = dir / "out";
+  ASSERT_EQ(
+      aimpc("run --scenario door_light --controller miac --duration 0.5 --out " + out.string())
+          .code,
+      0);
+  const Result r = aimpc("plot " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* png : {"plot_states.png", "plot_torques.png", "plot_forces.png",
+                          "plot_estimates.png", "plot_task.png", "plot_mpc.png"}) {
+    const std::string bytes = readFile(out / png);
+    EXPECT_GT(bytes.size(), 10000u) << png;
+    EXPECT_EQ(bytes.substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
+  }
+}
+
+// Each reason `aimpc plot` cannot draw is exit code 2 with the reason: no folder, no log.csv, a
+// log without the unit columns, no python, a python without matplotlib.
+TEST(CliPlot, ErrorsNameTheReason) {
+  const UniqueTempDir dir("cli_plot_errors");
+  const auto expect = [](const Result& r, const std::string& message) {
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  };
+  expect(aimpc("plot " + (dir / "none").string()),
+         "aimpc plot: no folder '" + (dir / "none").string() + "'");
+  fs::create_directories(dir / "empty");
+  expect(aimpc("plot " + (dir / "empty").string()), "no log.csv in '");
+  fs::create_directories(dir / "old");
+  std::ofstream(dir / "old" / "log.csv") << "time,q_ball_x\n0,0\n";
+  expect(aimpc("plot " + (dir / "old").string()), "no time_s column");
+  fs::create_directories(dir / "run");
+  std::ofstream(dir / "run" / "log.csv") << "time_s,task_time_s\n0,-2\n";
+  setenv("AIMPC_PYTHON", (dir / "no" / "python3").string().c_str(), 1);
+  expect(aimpc("plot " + (dir / "run").string()),
+         "cannot start '" + (dir / "no" / "python3").string() + "'");
+  unsetenv("AIMPC_PYTHON");
+  // a python whose matplotlib does not import
+  fs::create_directories(dir / "site" / "matplotlib");
+  std::ofstream(dir / "site" / "matplotlib" / "__init__.py")
+      << "raise ImportError('matplotlib hidden by the test')\n";
+  setenv("PYTHONPATH", (dir / "site").string().c_str(), 1);
+  expect(aimpc("plot " + (dir / "run").string()), "has no matplotlib");
+  unsetenv("PYTHONPATH");
 }
 
 }  // namespace

@@ -10,3 +10,5 @@ aimpc_add_test(sim_sensor_model_test SOURCES sensor_model_test.cpp LIBS aimpc::s
 aimpc_add_test(sim_arm4_model_test SOURCES arm4_model_test.cpp LIBS aimpc::sim aimpc::interaction)
 aimpc_add_test(sim_fault_injector_test SOURCES fault_injector_test.cpp LIBS aimpc::sim aimpc::config)
 aimpc_add_test(sim_safety_episode_test SOURCES safety_episode_test.cpp LIBS aimpc::sim aimpc::config)
+aimpc_add_test(sim_recorder_test SOURCES recorder_test.cpp
+  LIBS aimpc::sim aimpc::config nlohmann_json::nlohmann_json)

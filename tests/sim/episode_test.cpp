@@ -279,7 +279,7 @@ TEST(Door, HandleAtAnotherHeightIsApproachedThenOpened) {
     }
     return -1;
   };
-  const int ee_z = column("ee_z"), mode = column("mode");
+  const int ee_z = column("ee_z_m"), mode = column("mode");
   ASSERT_GE(ee_z, 0);
   double z_start = NAN, z_grasp = NAN;
   while (std::getline(in, line)) {

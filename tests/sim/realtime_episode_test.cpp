@@ -2,9 +2,11 @@
 // interaction controller whose environment terms travel with each observation to the MPC
 // thread. The push with MIAC tracks about as in sync mode (1.1 mm RMSE there, PD 8.3 mm); had
 // the terms not reached the MPC, it would track like the robot alone. Runs alone (RUN_SERIAL):
-// its wall-clock pacing should not share the cores with other tests.
+// its wall-clock pacing should not share the cores with other tests. Its log's mpc_status is
+// kMpcStatusAsync in every row.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -34,6 +36,22 @@ TEST(RealTime, MiacPushTracksWithTheEnvironmentTermsInTheMpcThread) {
   EXPECT_GT(r.ee_rmse, 0.0);
   EXPECT_LT(r.ee_rmse, 0.003);
   EXPECT_GT(r.environment.damping, 5.0);  // identified along the rail (truth: 10 N s/m + 3 N)
+  // the log's mpc_status is the real-time code in every row; timing.csv holds only its header
+  std::istringstream in(log.str());
+  std::string header, line;
+  std::getline(in, header);
+  const std::string before = header.substr(0, header.find(",mpc_status,"));
+  const long column = std::count(before.begin(), before.end(), ',') + 1;
+  long rows = 0;
+  while (std::getline(in, line)) {
+    std::size_t at = 0;
+    for (long c = 0; c < column; ++c)
+      at = line.find(',', at) + 1;
+    EXPECT_EQ(line.substr(at, line.find(',', at) - at), std::to_string(kMpcStatusAsync));
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_EQ(timing.str(), "time_s,solve_ms,status,iterations,cost\n");
 }
 
 }  // namespace

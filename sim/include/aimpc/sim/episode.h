@@ -56,6 +56,7 @@ struct RunSummary {
   long mpc_restarts = 0;     // warm starts that failed and were re-solved from a cold start
   long mpc_not_started = 0;  // real time: observations no update took (a busy MPC thread)
   std::string final_mode = "balance";  // the controller's mode at the end
+  bool mobile_base = false;  // the robot balances on a ball (tilt, drift, ball estimate apply)
   // during the settle phase (not part of the task metrics)
   double settle_max_tilt_deg = 0.0, settle_drift = 0.0;  // [deg], [m]
   // task metrics [m], from the end of the settle phase
@@ -98,6 +99,25 @@ struct RunSummary {
     return !fell && !frame_contact && fault.empty() && !interrupted && !safety_aborted;
   }
 };
+
+// Which of RunSummary's metrics apply to a run; summary.json and the bench summaries leave the
+// others out instead of writing 0 (docs/log-format.md, "summary.json"). Run facts (success,
+// fell, fault, MPC times, safety, the force estimate) always apply.
+struct ApplicableMetrics {
+  bool tilt = false;             // max_tilt_deg, settle phase, ball estimate: a balancing base
+  bool drift = false;            // drift_m: a balancing base whose ball holds its place
+                                 // (balance, reach, lift)
+  bool drive = false;            // final_error_m, overshoot_m: drive
+  bool ee_tracking = false;      // ee_rmse_m, ee_max_error_m: reach, push, door, lift
+  bool grasp_force = false;      // grasp_force_n: a grasp through a connect equality (push, door)
+  bool door = false;             // door: door
+  bool lift = false;             // lift: lift
+  bool environment = false;      // environment: an interaction controller
+  bool disturbance = false;      // ee_force_applied_n: a non-zero disturbance force
+  bool mpc_restarts = false;     // sync mode
+  bool mpc_not_started = false;  // real-time mode
+};
+ApplicableMetrics applicableMetrics(const RunOptions& options, const RunSummary& summary);
 
 // The controller's configuration for a scenario on a robot: the planning model of the robot
 // description built into a RobotModel, the task of the scenario with the robot's initial pose

@@ -1,9 +1,15 @@
 // Writes what an episode produces (docs/log-format.md): log.csv (one row every log_period:
-// time, true state, the controller's reference, applied and measured torques, grasp point and
-// its reference, tilt, MPC status, environment terms, force estimate, grasp force, door angles,
-// the controller's state estimate, the controller's mode), timing.csv (one row per synchronous MPC
-// update with its wall time; kept out of log.csv so that a synchronous log is byte-identical for a
-// seed) and the summary JSON. Streams are flushed at the end; nothing is written before the header.
+// time and task time, true state, the controller's reference, applied and measured torques,
+// grasp point and its reference, tilt, MPC status, environment terms, force estimate, grasp
+// force, door angles, the controller's state estimate, safety action and mode), timing.csv (one
+// row per synchronous MPC update with its wall time; kept out of log.csv so that a synchronous
+// log is byte-identical for a seed) and the summary JSON. Streams are flushed at the end; nothing
+// is written before the header.
+//
+// Column names carry their unit as a suffix (SI, frames in docs/log-format.md): `_s`, `_m`,
+// `_rad`, `_m_s`, `_rad_s`, `_nm`, `_n`, `_kg`, `_ns_per_m`, `_n_per_m`, `_deg`, `_ms`. A dof's
+// unit follows its joint type in the planning model (prismatic: m, m/s; revolute: rad, rad/s);
+// an input's follows the dof it drives (a joint input on a prismatic dof: N; otherwise N m).
 #pragma once
 
 #include <ostream>
@@ -15,9 +21,23 @@
 
 namespace aimpc::sim {
 
+// mpc_status in log.csv and status in timing.csv: the solver::SlqStatus value as an integer
+// (0 converged, 1 iteration limit, 2 no descent, 3 non-finite, 4 regularization limit), or one
+// of these codes of the recorder's own.
+inline constexpr int kMpcStatusNone = -1;   // no synchronous MPC update yet
+inline constexpr int kMpcStatusAsync = -2;  // real-time mode: the MPC thread's updates, not logged
+int mpcStatusCode(solver::SlqStatus status);
+
+// Unit suffix of a dof's position and rate columns ("m", "m_s" or "rad", "rad_s"), of an input's
+// torque columns ("nm", or "n" for a joint input on a prismatic dof).
+std::string positionUnit(const model::DofDescription& dof);
+std::string rateUnit(const model::DofDescription& dof);
+std::string inputUnit(const model::RobotModel& planning, int input);
+
 class Recorder {
  public:
-  Recorder(const model::RobotModel& planning, bool realtime, std::ostream& log,
+  // settle_time [s]: the scenario's, subtracted from time for the task_time_s column.
+  Recorder(const model::RobotModel& planning, bool realtime, double settle_time, std::ostream& log,
            std::ostream& timing);
   void writeHeaders();
   // One log row at time t [s]: the truth x, the world, the controller's last tick.
@@ -30,13 +50,15 @@ class Recorder {
  private:
   const model::RobotModel& planning_;
   bool realtime_;
+  double settle_time_;
   std::ostream& log_;
   std::ostream& timing_;
-  const char* last_status_ = "none";
+  int last_status_ = kMpcStatusNone;
 };
 
 // summary.json (docs/log-format.md): one JSON object, indented by 2, every string escaped,
-// non-finite numbers as null.
+// non-finite numbers as null. A metric that does not apply to the run (applicableMetrics in
+// episode.h) is left out, never written as 0.
 std::string summaryJson(const RunOptions& options, const RunSummary& summary);
 
 }  // namespace aimpc::sim
