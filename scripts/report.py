@@ -151,35 +151,33 @@ def targets_html(summary):
             "</table>")
 
 
-def figures_html(out):
-    parts = []
+def entries(out):
+    """(sub, name, path) of every entry of out and of its paperlike/ and ablation/, sorted."""
     for sub in FIGURE_FOLDERS:
         folder = os.path.join(out, sub)
-        if not os.path.isdir(folder):
+        if os.path.isdir(folder):
+            for name in sorted(os.listdir(folder)):
+                yield sub, name, os.path.join(folder, name)
+
+
+def figures_html(out):
+    parts = []
+    for sub, name, path in entries(out):
+        if not name.endswith(".png"):
             continue
-        for name in sorted(os.listdir(folder)):
-            if not name.endswith(".png"):
-                continue
-            with open(os.path.join(folder, name), "rb") as f:
-                data = base64.b64encode(f.read()).decode("ascii")
-            shown = os.path.join(sub, name) if sub else name
-            parts.append(f"<figure><img alt=\"{html.escape(shown)}\" "
-                         f"src=\"data:image/png;base64,{data}\"><figcaption>"
-                         f"{html.escape(shown)}</figcaption></figure>")
+        with open(path, "rb") as f:
+            data = base64.b64encode(f.read()).decode("ascii")
+        shown = os.path.join(sub, name) if sub else name
+        parts.append(f"<figure><img alt=\"{html.escape(shown)}\" "
+                     f"src=\"data:image/png;base64,{data}\"><figcaption>"
+                     f"{html.escape(shown)}</figcaption></figure>")
     return "\n".join(parts) if parts else "<p>No figures (<code>--no-plots</code>?).</p>"
 
 
 def videos(out):
     """Paths relative to out of every <run>/video.mp4, in paperlike/ and ablation/ too."""
-    found = []
-    for sub in FIGURE_FOLDERS:
-        folder = os.path.join(out, sub)
-        if not os.path.isdir(folder):
-            continue
-        for run in sorted(os.listdir(folder)):
-            if os.path.isfile(os.path.join(folder, run, VIDEO)):
-                found.append("/".join(p for p in (sub, run, VIDEO) if p))
-    return found
+    return ["/".join(p for p in (sub, run, VIDEO) if p) for sub, run, path in entries(out)
+            if os.path.isfile(os.path.join(path, VIDEO))]
 
 
 def videos_html(out):
