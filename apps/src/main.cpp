@@ -4,6 +4,7 @@
 //             [--duration S] [--mpc-config FILE] [--scene-file FILE] --out DIR [--overwrite]
 //   aimpc bench mpc [--problem ballbot-manipulator|ballbot-environment|ballbot-base] ...
 //   aimpc bench paper [--out DIR] [--overwrite] ...
+//   aimpc plot RUN_DIR
 // Exit codes: 0 success, 1 task failure or a file not written, 2 bad input or setup (nothing
 // written), 130 / 143 stopped by SIGINT / SIGTERM (the output so far kept, marked interrupted).
 #include <fmt/format.h>
@@ -23,6 +24,7 @@
 #include "bench_faults.h"
 #include "bench_mpc.h"
 #include "bench_paper.h"
+#include "plot_command.h"
 #include "run_command.h"
 #include "view_command.h"
 
@@ -226,6 +228,10 @@ int main(int argc, char** argv) {
 
   run_cmd->footer(shipped_footer);
   view_cmd->footer(shipped_footer);
+  std::string plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "Draw one run's figures into its folder");
+  plot_cmd->add_option("RUN_DIR", plot_dir, "an `aimpc run --out` folder")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -247,6 +253,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return aimpc::apps::runCommand(run);
     if (view_cmd->parsed()) return aimpc::apps::viewCommand(view);
     if (replay_cmd->parsed()) return aimpc::apps::replayCommand(replay);
+    if (plot_cmd->parsed()) return aimpc::apps::plotCommand(plot_dir);
     if (bench_paper->parsed()) return aimpc::apps::benchPaper(paper);
     if (bench_faults->parsed()) return aimpc::apps::benchFaults(faults);
     if (bench_dyn->parsed()) fmt::print("{}\n", aimpc::apps::benchDynamics(dyn));
