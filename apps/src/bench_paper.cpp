@@ -373,17 +373,20 @@ std::string dump(const Json& j) {
   return j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
-// scripts/NAME.py DIR (python_script.h); messages name `shown` for DIR. A stop signal ends it.
+// scripts/NAME.py DIR (python_script.h); messages name `shown` for DIR and call what the
+// script makes `what` ("the figures of DIR were", "report.html of DIR was"). A stop signal
+// ends it.
 void plot(const std::string& name, const std::string& dir, const std::string& shown,
-          const char* what) {
+          const std::string& what) {
+  const std::string made = fmt::format(fmt::runtime(what), shown);
   const ScriptResult r = runScript(name, {dir});
   if (r.stopped)
-    fmt::print(stderr, "aimpc bench paper: stopped; the {} of {} were not made\n", what, shown);
+    fmt::print(stderr, "aimpc bench paper: stopped; {} not made\n", made);
   else if (!r.ok())
     fmt::print(stderr,
-               "aimpc bench paper: the {} of {} were not made ({} {} failed{}); the tables and "
-               "runs are written\n",
-               what, shown, r.python, r.script, r.start_error.empty() ? "" : ": " + r.start_error);
+               "aimpc bench paper: {} not made ({} {} failed{}); the tables and runs are "
+               "written\n",
+               made, r.python, r.script, r.start_error.empty() ? "" : ": " + r.start_error);
 }
 
 }  // namespace
@@ -493,18 +496,19 @@ int benchPaper(const BenchPaperOptions& o) {
 
   fmt::print("\n{}", table);
   std::fflush(stdout);
-  const auto figures = [&](const std::string& name, const std::string& sub, const char* what) {
+  const auto figures = [&](const std::string& name, const std::string& sub,
+                           const std::string& what) {
     if (stopRequested()) return;
     const auto in = [&](const fs::path& dir) { return (sub.empty() ? dir : dir / sub).string(); };
     plot(name, in(base), in(folder->path()), what);
   };
   if (o.plots) {
-    figures("plot_paper", "", "figures");
-    if (o.paper_like) figures("plot_paper", "paperlike", "figures");
-    if (o.ablation) figures("plot_ablation", "", "figures");
+    figures("plot_paper", "", "the figures of {} were");
+    if (o.paper_like) figures("plot_paper", "paperlike", "the figures of {} were");
+    if (o.ablation) figures("plot_ablation", "", "the figures of {} were");
   }
   // report.html: the tables, targets, figures and videos of the folder (scripts/report.py)
-  figures("report", "", "report (report.html)");
+  figures("report", "", "report.html of {} was");
   try {
     folder->commit();
   } catch (const WriteError& e) {

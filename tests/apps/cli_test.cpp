@@ -309,8 +309,8 @@ TEST(Cli, BenchDynamicsPrintsItsJsonWithConsistentRatios) {
 namespace {
 
 // A short `bench paper` (the lift with MRAC in `sim`, ours and paper-like): its table, its
-// summary with every run's metrics and MPC update times, the paper-like run's weight in its
-// effective configuration, and the exit code of its targets.
+// summary with every run's metrics (those of a lift) and MPC update times, report.html, the
+// paper-like run's weight in its effective configuration, and the exit code of its targets.
 TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
   const UniqueTempDir dir("cli_bench_paper");
   const Result r = aimpc(
@@ -331,6 +331,11 @@ TEST(Cli, ShortBenchPaperWritesTableSummaryAndUpdateTimes) {
                           "\"variant\": \"paper_like\"", "\"position_weight\": 1000"})
     EXPECT_NE(summary.find(key), std::string::npos) << key << " in " << summary;
   EXPECT_TRUE(fs::exists(dir / "out" / "lift_mrac_sim" / "log.csv"));
+  EXPECT_EQ(summary.find("door_rmse"), std::string::npos) << "a lift has no door metrics";
+  // the report, also without figures: the targets and the tables
+  const std::string report = readFile(dir / "out" / "report.html");
+  EXPECT_NE(report.find("<table id=\"targets\">"), std::string::npos);
+  EXPECT_NE(report.find("paperlike/lift_mrac_sim"), std::string::npos) << report;
   const std::string effective =
       readFile(dir / "out" / "paperlike" / "lift_mrac_sim" / "effective_config.yaml");
   EXPECT_NE(effective.find("position_weight: 1000"), std::string::npos) << effective;
@@ -355,7 +360,10 @@ TEST(Cli, ShortBenchFaultsJudgesOutcomesAndTargets) {
     if (name == "lift_6kg") {
       EXPECT_TRUE(c["safety"]["aborted"].get<bool>());
       EXPECT_FALSE(c["safety"]["events"].empty());
-      EXPECT_LE(c["grasp_force_max_n"].get<double>(), 150.0);
+      // the payload is welded to the gripper (no grasp equality): no grasp force to report
+      EXPECT_FALSE(c.contains("grasp_force_max_n")) << c;
+      EXPECT_TRUE(c.contains("lift_final_error_m")) << c;
+      EXPECT_FALSE(c.contains("door_rmse_true_deg")) << c;
     }
   }
   EXPECT_EQ(s["falls"], 0);
