@@ -165,7 +165,8 @@ std::vector<Job> makeJobs(const BenchPaperOptions& o) {
 
 // Every job into base/<its folder> (messages name shown/<its folder>); after a stop signal no
 // job starts and the running ones end at their next tick.
-void runAll(std::vector<Job>& jobs, int requested, const fs::path& base, const fs::path& shown) {
+void runAll(std::vector<Job>& jobs, int requested, const fs::path& base, const fs::path& shown,
+            bool videos) {
   fmt::print("aimpc bench paper: {} runs, {} at a time\n", jobs.size(),
              workerCount(requested, jobs.size()));
   std::fflush(stdout);
@@ -175,8 +176,10 @@ void runAll(std::vector<Job>& jobs, int requested, const fs::path& base, const f
     Job& j = jobs[i];
     const auto t0 = Clock::now();
     j.run.stop_requested = &stopRequested();
+    viz::VideoSettings video;
+    video.path = (base / j.command.out / "video.mp4").string();
     j.code = runToFolder(j.run, j.effective, (base / j.command.out).string(), j.summary, j.error,
-                         (shown / j.command.out).string());
+                         (shown / j.command.out).string(), videos ? &video : nullptr);
     j.wall = std::chrono::duration<double>(Clock::now() - t0).count();
   };
   const auto report = [&](size_t i) {
@@ -417,7 +420,7 @@ int benchPaper(const BenchPaperOptions& o) {
   const fs::path& base = folder->staging();
   const std::string shown = folder->path().string();
   fmt::print("aimpc bench paper: into {}\n", shown);
-  runAll(jobs, o.jobs, base, folder->path());
+  runAll(jobs, o.jobs, base, folder->path(), o.videos);
   const size_t not_run =
       std::count_if(jobs.begin(), jobs.end(), [](const Job& j) { return !ran(j); });
 

@@ -41,6 +41,9 @@ struct BenchPaperOptions {
   unsigned seed = 1;  // the first seed of the sensor noise
   int seeds = 5;      // hardware runs per cell: seeds seed .. seed + seeds - 1 (sim runs once)
   bool plots = true;
+  // Each run also renders <run folder>/video.mp4 (viz/run_video.h, 640x480, 30 frames/s), which
+  // report.html shows.
+  bool videos = false;
   bool paper_like = true;
   double paper_like_weight = 1e3;  // [1/m^2]
   bool ablation = false;

@@ -133,6 +133,8 @@ int main(int argc, char** argv) {
                    "noise seeds per hardware cell (default 5; sim runs once)")
       ->check(CLI::Range(1, 100));
   bench_paper->add_flag("!--no-plots", paper.plots, "skip the figures");
+  bench_paper->add_flag("--videos", paper.videos,
+                        "also render every run into <run folder>/video.mp4 (shown in report.html)");
   bench_paper->add_flag("!--no-paper-like", paper.paper_like,
                         "skip the paper-like variant (end-effector weight 1e3)");
   bench_paper->add_flag("--ablation", paper.ablation,
