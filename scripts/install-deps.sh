@@ -12,7 +12,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-pil
-  libegl-dev libgl-dev libgl1-mesa-dri libglfw3-dev ffmpeg xvfb xauth chromium
+  libegl-dev libgl-dev libgl1-mesa-dri libglfw3-dev ffmpeg xvfb xauth xdotool chromium
 )
 
 missing=()

@@ -47,12 +47,16 @@ class LiveView : public sim::EpisodeObserver {
     };
     if (now - last_frame_ > std::chrono::milliseconds(16))
       draw(speed_ < 1.0 ? fmt::format("x{:g} of real time", speed_) : "");
+    if (viewer_.paused() && !was_paused_) ++pauses_;
+    was_paused_ = viewer_.paused();
     while (viewer_.paused() && viewer_.open() && !viewer_.takeStep()) {
       draw("paused (space: resume, right arrow: step)");
       std::this_thread::sleep_for(std::chrono::milliseconds(15));
       started_ = false;
     }
     world.setPerturbation(viewer_.perturbedBody(), viewer_.perturbForce(), viewer_.perturbTorque());
+    if (viewer_.perturbedBody() > 0)
+      largest_push_ = std::max(largest_push_, viewer_.perturbForce().norm());
     const auto due = wall0_ + std::chrono::duration_cast<Clock::duration>(
                                   std::chrono::duration<double>((tick.time - sim0_) / speed_));
     if (due > Clock::now()) std::this_thread::sleep_until(due);
@@ -63,13 +67,16 @@ class LiveView : public sim::EpisodeObserver {
     }
   }
   bool takeReset() { return std::exchange(reset_, false); }
+  double largestPush() const { return largest_push_; }  // [N] of the mouse, over the run
+  int pauses() const { return pauses_; }
 
  private:
   viz::Viewer& viewer_;
   std::atomic<bool>& stop_;
   double max_time_;
-  bool started_ = false, reset_ = false;
-  double speed_ = 1.0, sim0_ = 0.0;
+  bool started_ = false, reset_ = false, was_paused_ = false;
+  double speed_ = 1.0, sim0_ = 0.0, largest_push_ = 0.0;
+  int pauses_ = 0;
   Clock::time_point wall0_, last_frame_;
 };
 
@@ -150,6 +157,8 @@ int viewCommand(const ViewOptions& o) {
     std::atomic<bool> stop{false};
     run.stop_requested = &stop;
     std::optional<viz::Viewer> viewer;
+    double largest_push = 0.0;
+    int pauses = 0, resets = 0;
     for (;;) {
       stop = false;
       // the viewer needs the world's model: build it once as the episode will
@@ -162,10 +171,18 @@ int viewCommand(const ViewOptions& o) {
       run.observers = {&live};
       std::ostringstream log, timing;
       const sim::RunSummary r = sim::runEpisode(run, log, timing);
-      if (live.takeReset()) continue;
-      fmt::print("{}: {} after {:.2f} s simulated, {} frames drawn{}\n", run.scenario.name,
-                 r.fell ? "fell" : (r.safety_aborted ? "aborted" : "ended"), r.sim_time,
-                 viewer->frames(), r.fault.empty() ? "" : " - " + r.fault);
+      largest_push = std::max(largest_push, live.largestPush());
+      pauses += live.pauses();
+      if (live.takeReset()) {
+        ++resets;
+        continue;
+      }
+      fmt::print(
+          "{}: {} after {:.2f} s simulated, {} frames drawn, {} pauses, {} resets, largest "
+          "mouse push {:.1f} N, max tilt {:.1f} deg{}\n",
+          run.scenario.name, r.fell ? "fell" : (r.safety_aborted ? "aborted" : "ended"), r.sim_time,
+          viewer->frames(), pauses, resets, largest_push, r.max_tilt_deg,
+          r.fault.empty() ? "" : " - " + r.fault);
       return 0;
     }
   } catch (const std::exception& e) {

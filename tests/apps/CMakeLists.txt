@@ -1,6 +1,7 @@
 aimpc_add_test(apps_cli_test SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(apps_cli_test PRIVATE AIMPC_BINARY="$<TARGET_FILE:aimpc>"
-                                                  AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}")
+                                                  AIMPC_CONFIG_DIR="${AIMPC_CONFIG_DIR}"
+                                                  AIMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(apps_cli_test aimpc)
 aimpc_add_test(apps_paper_targets_test SOURCES paper_targets_test.cpp LIBS aimpc_paper_targets)
 aimpc_add_test(apps_data_safety_test SOURCES data_safety_test.cpp

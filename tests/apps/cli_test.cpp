@@ -253,6 +253,30 @@ TEST(Cli, ReplayPlaysAnEarlierRunIntoAnMp4) {
   EXPECT_NE(bad.output.find("is not a run folder"), std::string::npos) << bad.output;
 }
 
+// The viewer's controls with synthetic X input (tests/apps/viewer_controls.sh, xdotool): a
+// double-click selects the robot, Ctrl + drag pushes it (the push reaches the world), space
+// pauses, backspace restarts, q quits long before --max-time.
+TEST(Cli, ViewerControlsSelectPushPauseResetAndQuit) {
+  const UniqueTempDir dir("cli_viewer_controls");
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " +
+                          std::string(AIMPC_SOURCE_DIR) + "/tests/apps/viewer_controls.sh " +
+                          std::string(AIMPC_BINARY) + " " + (dir / "view.txt").string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
+    out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  EXPECT_NE(out.find("1 pauses, 1 resets"), std::string::npos) << out;
+  const std::size_t at = out.find("largest mouse push ");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_GT(std::stod(out.substr(at + 19)), 1.0) << out;
+  const std::size_t after = out.find("after ");
+  ASSERT_NE(after, std::string::npos) << out;
+  EXPECT_LT(std::stod(out.substr(after + 6)), 60.0) << "q ended it before --max-time";
+}
+
 // `aimpc view` under a virtual X server: it opens its window, draws frames and ends after
 // --max-time.
 TEST(Cli, ViewOpensDrawsFramesAndQuitsAfterMaxTime) {

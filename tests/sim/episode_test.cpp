@@ -382,4 +382,33 @@ TEST(EpisodeLog, EveryRowCarriesTheControllersMode) {
 }
 
 }  // namespace
+// An observer's World::setPerturbation (the viewer's mouse push) acts in the world: 80 N on
+// the base for 0.2 s of task time tilts the robot and drives it off its spot; the same run
+// without it stays near its start. The observer's tick sees the task time.
+TEST(EpisodeObservers, APerturbationFromAnObserverPushesTheRobot) {
+  struct Push : EpisodeObserver {
+    int body = -1;
+    long ticks = 0;
+    void tick(const EpisodeTick& tick, World& world, const control::WholeBodyController&) override {
+      ++ticks;
+      if (body < 0) body = mj_name2id(world.model(), mjOBJ_BODY, "base");
+      const bool on = tick.task_time >= 0.5 && tick.task_time < 0.7;
+      world.setPerturbation(body, Eigen::Vector3d(on ? 80.0 : 0.0, 0.0, 0.0),
+                            Eigen::Vector3d::Zero());
+    }
+  };
+  RunOptions o = options("balance", "sim");
+  o.scenario.duration = 2.0;
+  std::ostringstream log, timing;
+  const RunSummary calm = runEpisode(o, log, timing);
+  Push push;
+  o.observers = {&push};
+  const RunSummary pushed = runEpisode(o, log, timing);
+  ASSERT_TRUE(calm.succeeded() && pushed.succeeded()) << pushed.fault;
+  EXPECT_GT(push.body, 0);
+  EXPECT_GT(push.ticks, 2000);  // every tick of the 2 s task and the settling
+  EXPECT_GT(pushed.max_tilt_deg, calm.max_tilt_deg + 2.0);
+  EXPECT_GT(pushed.drift, calm.drift + 0.05);
+}
+
 }  // namespace aimpc::sim

@@ -119,7 +119,8 @@ void Viewer::onButton(GLFWwindow* w, int button, int action, int mods) {
   Viewer* v = self(w);
   v->left_ = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   v->right_ = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-  glfwGetCursorPos(w, &v->last_x_, &v->last_y_);
+  // (not glfwGetCursorPos: on X11 it asks the server, which may be ahead of the event queue;
+  // the position is the last motion event's)
   const mjModel* m = v->renderer_->model();
   if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS) {
     const double now = glfwGetTime();
@@ -151,10 +152,10 @@ void Viewer::onButton(GLFWwindow* w, int button, int action, int mods) {
 
 void Viewer::onMove(GLFWwindow* w, double x, double y) {
   Viewer* v = self(w);
-  if (!v->left_ && !v->right_) return;
   const double dx = x - v->last_x_, dy = y - v->last_y_;
   v->last_x_ = x;
   v->last_y_ = y;
+  if (!v->left_ && !v->right_) return;
   int width = 0, height = 0;
   glfwGetWindowSize(w, &width, &height);
   if (height <= 0) return;
