@@ -51,6 +51,10 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
   s.iterations_per_update = node.integer("iterations_per_update", 1, 1000);
   const YamlNode solver = node.child("solver");
   s.slq.threads = solver.integer("threads", 1, 64);
+  s.slq.linearization = solver.choiceOr("linearization", "exact_rk4",
+                                        {"exact_rk4", "node_exponential"}) == "node_exponential"
+                            ? solver::SlqSettings::Linearization::kNodeExponential
+                            : solver::SlqSettings::Linearization::kExactRk4;
   s.slq.relative_cost_tolerance =
       solver.number("relative_cost_tolerance", Range{0.0, 1.0, false, true});
   const YamlNode ls = solver.child("line_search");

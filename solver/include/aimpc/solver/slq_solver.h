@@ -23,6 +23,7 @@
 #include "aimpc/ocp/problem.h"
 #include "aimpc/solver/rk4.h"
 #include "aimpc/solver/worker_pool.h"
+#include "aimpc/solver/zoh_discretization.h"
 
 namespace aimpc::solver {
 
@@ -52,6 +53,14 @@ struct SlqSettings {
   // Longest RK4 substep [s] of the rollout and its linearization: an interval h_k is integrated
   // with ceil(h_k / max_integration_step) substeps (rk4.h); 0 = one step per interval.
   double max_integration_step = 0.0;
+  // The LQ model of an interval (step 2):
+  //   kExactRk4: the exact Jacobians of the composite RK4 step of the rollout (the dynamics'
+  //              derivatives at every stage of every substep: 4 per substep);
+  //   kNodeExponential: one linearization of f at the interval's start node (x_k, u_k),
+  //              discretized exactly for a zero-order hold (zoh_discretization.h: e^{A h}),
+  //              stable for any stiffness; the rollout stays composite RK4.
+  enum class Linearization { kExactRk4, kNodeExponential };
+  Linearization linearization = Linearization::kExactRk4;
 };
 
 enum class SlqStatus {
@@ -106,6 +115,8 @@ class SlqSolver {
     ocp::ProblemData data;
     Rk4Workspace rk4;
     Eigen::VectorXd x_next;
+    Eigen::MatrixXd a_c, b_c;  // node linearization (continuous)
+    ZohWorkspace zoh;
   };
   void setTimes(double t0);
   void shiftTo(double t0);
