@@ -17,8 +17,11 @@ solver:
   threads: 1                 # worker threads for the per-node linearization, in [1, 64] (1 = none)
   linearization: exact_rk4   # LQ model of an interval: exact_rk4 (the Jacobians of the composite
                              # RK4 step, 4 dynamics derivatives per substep) or node_exponential
-                             # (one linearization at the interval's start, e^{A h}; optional key,
-                             # default exact_rk4)
+                             # (on the substepped tail intervals one linearization at the
+                             # interval's start, e^{A h}; the one-substep front stays exact;
+                             # 25-33 % faster updates, every bench paper target met, but two
+                             # safety edge cases differ, docs/results.md); optional key, default
+                             # exact_rk4
   relative_cost_tolerance: 1.0e-3   # [-] stop when |dJ| / |J| falls below this, in (0, 1]
   line_search:               # alpha = 1, step_factor, step_factor^2, ... >= min_step: at most
                              # 30 rollouts

@@ -194,13 +194,14 @@ bool SlqSolver::linearize(const ocp::Reference& ref) {
   auto body = [&](int worker, int begin, int end) {
     Worker& w = *workers_[worker];
     for (int k = begin; k < end; ++k) {
-      const bool good = settings_.linearization == SlqSettings::Linearization::kNodeExponential
-                            ? problem_.dynamics->linearize(*w.data.dynamics, t_[k], x_[k], u_[k],
-                                                           w.x_next, w.a_c, w.b_c) &&
-                                  zohDiscretize(w.a_c, w.b_c, grid_.steps[k], w.zoh, a_[k], b_[k])
-                            : rk4IntegrateDerivatives(*problem_.dynamics, *w.data.dynamics, t_[k],
-                                                      x_[k], u_[k], grid_.steps[k], substeps_[k],
-                                                      w.rk4, w.x_next, a_[k], b_[k]);
+      const bool node = settings_.linearization == SlqSettings::Linearization::kNodeExponential &&
+                        substeps_[k] > 1;
+      const bool good = node ? problem_.dynamics->linearize(*w.data.dynamics, t_[k], x_[k], u_[k],
+                                                            w.x_next, w.a_c, w.b_c) &&
+                                   zohDiscretize(w.a_c, w.b_c, grid_.steps[k], w.zoh, a_[k], b_[k])
+                             : rk4IntegrateDerivatives(*problem_.dynamics, *w.data.dynamics, t_[k],
+                                                       x_[k], u_[k], grid_.steps[k], substeps_[k],
+                                                       w.rk4, w.x_next, a_[k], b_[k]);
       ocp::runningQuadratic(problem_, w.data, ref, t_[k], x_[k], u_[k], grid_.steps[k], q_[k]);
       if (!good || !std::isfinite(q_[k].value) || !q_[k].dx.allFinite() || !q_[k].du.allFinite() ||
           !q_[k].dxx.allFinite() || !q_[k].duu.allFinite())

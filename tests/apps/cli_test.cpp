@@ -35,8 +35,9 @@ struct Result {
   std::string output;
 };
 
-Result aimpc(const std::string& args) {
-  const std::string cmd = std::string(AIMPC_BINARY) + " " + args + " 2>&1";
+// Runs a shell command line, stderr into stdout.
+Result shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
@@ -44,6 +45,10 @@ Result aimpc(const std::string& args) {
     out.append(buf.data(), n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+Result aimpc(const std::string& args) {
+  return shell(std::string(AIMPC_BINARY) + " " + args);
 }
 
 // The shipped drive scenario with one line replaced (or appended when `from` is empty).
@@ -240,14 +245,11 @@ TEST(Cli, ReplayPlaysAnEarlierRunIntoAnMp4) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("frames"), std::string::npos) << r.output;
   ASSERT_TRUE(fs::exists(video));
-  FILE* p = popen(
-      ("ffprobe -v error -show_entries format=duration -of default=nw=1:nk=1 " + video.string())
-          .c_str(),
-      "r");
-  char buf[64] = {0};
-  ASSERT_NE(fgets(buf, sizeof buf, p), nullptr);
-  pclose(p);
-  EXPECT_NEAR(std::atof(buf), 2.4, 0.05) << "settle 2 s + 0.4 s";  // door_light settles 2 s
+  const Result probe = shell(
+      "ffprobe -v error -show_entries format=duration -of default=nw=1:nk=1 " + video.string());
+  ASSERT_EQ(probe.code, 0) << probe.output;
+  EXPECT_NEAR(std::atof(probe.output.c_str()), 2.4, 0.05)
+      << "settle 2 s + 0.4 s";  // door_light settles 2 s
   const Result bad = aimpc("replay " + dir.path().string() + " --video " + video.string());
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.output.find("is not a run folder"), std::string::npos) << bad.output;
@@ -258,16 +260,11 @@ TEST(Cli, ReplayPlaysAnEarlierRunIntoAnMp4) {
 // pauses, backspace restarts, q quits long before --max-time.
 TEST(Cli, ViewerControlsSelectPushPauseResetAndQuit) {
   const UniqueTempDir dir("cli_viewer_controls");
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1024x768x24' " +
-                          std::string(AIMPC_SOURCE_DIR) + "/tests/apps/viewer_controls.sh " +
-                          std::string(AIMPC_BINARY) + " " + (dir / "view.txt").string() + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  const Result r = shell("xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(AIMPC_SOURCE_DIR) +
+                         "/tests/apps/viewer_controls.sh " + std::string(AIMPC_BINARY) + " " +
+                         (dir / "view.txt").string());
+  const std::string& out = r.output;
+  ASSERT_EQ(r.code, 0) << out;
   EXPECT_NE(out.find("1 pauses, 1 resets"), std::string::npos) << out;
   const std::size_t at = out.find("largest mouse push ");
   ASSERT_NE(at, std::string::npos) << out;
@@ -280,15 +277,10 @@ TEST(Cli, ViewerControlsSelectPushPauseResetAndQuit) {
 // `aimpc view` under a virtual X server: it opens its window, draws frames and ends after
 // --max-time.
 TEST(Cli, ViewOpensDrawsFramesAndQuitsAfterMaxTime) {
-  const std::string cmd = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(AIMPC_BINARY) +
-                          " view --scenario balance --max-time 1.5 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << out;
+  const Result r = shell("xvfb-run -a -s '-screen 0 800x600x24' " + std::string(AIMPC_BINARY) +
+                         " view --scenario balance --max-time 1.5");
+  const std::string& out = r.output;
+  ASSERT_EQ(r.code, 0) << out;
   const std::size_t at = out.find(" frames drawn");
   ASSERT_NE(at, std::string::npos) << out;
   const std::size_t start = out.rfind(' ', at - 1);

@@ -34,6 +34,16 @@ Outcome run(const RunOptions& o) {
   return out;
 }
 
+// The run stayed up and the supervisor aborted it, for `trigger` first.
+::testing::AssertionResult abortedBy(const Outcome& r, const std::string& trigger) {
+  if (r.summary.fell) return ::testing::AssertionFailure() << "fell: " << r.summary.fault;
+  if (!r.summary.safety_aborted)
+    return ::testing::AssertionFailure() << "not aborted: " << r.summary.fault;
+  if (r.summary.safety_reason.find(trigger) == std::string::npos)
+    return ::testing::AssertionFailure() << "aborted for " << r.summary.safety_reason;
+  return ::testing::AssertionSuccess();
+}
+
 Fault window(FaultKind kind, double start, double duration) {
   Fault f;
   f.kind = kind;
@@ -107,10 +117,7 @@ TEST(SafetyEpisode, GripperPushedDuringTheApproachIsAbortedAsAnUnplannedContact)
   o.scenario.faults = {push};
   o.scenario.duration = 4.0;
   const Outcome r = run(o);
-  EXPECT_FALSE(r.summary.fell) << r.summary.fault;
-  ASSERT_TRUE(r.summary.safety_aborted) << r.summary.fault;
-  EXPECT_NE(r.summary.safety_reason.find("free_arm_force"), std::string::npos)
-      << r.summary.safety_reason;
+  ASSERT_TRUE(abortedBy(r, "free_arm_force"));
   // 0.3 s over 20 N after the push began (the observer's lag adds a few ms)
   EXPECT_GT(r.summary.safety_events[0].time, o.scenario.settle_time + 0.8);
   EXPECT_LT(r.summary.safety_events[0].time, o.scenario.settle_time + 0.9);
@@ -128,10 +135,7 @@ TEST(SafetyEpisode, ArmEncoderBiasIsGatedByTheDoorEkfAndTheTaskAborted) {
   o.scenario.faults = {f};
   o.scenario.duration = 5.0;
   const Outcome r = run(o);
-  EXPECT_FALSE(r.summary.fell) << r.summary.fault;
-  ASSERT_TRUE(r.summary.safety_aborted) << r.summary.fault;
-  EXPECT_NE(r.summary.safety_reason.find("door_innovation"), std::string::npos)
-      << r.summary.safety_reason;
+  ASSERT_TRUE(abortedBy(r, "door_innovation"));
   EXPECT_NEAR(r.summary.safety_events[0].time, o.scenario.settle_time + 2.2, 0.01);
 }
 

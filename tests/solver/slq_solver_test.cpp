@@ -123,6 +123,34 @@ TEST(SlqSolver, SwingsPendulumUpFromRest) {
   EXPECT_LT(std::abs(xf[1]), 0.2);
 }
 
+// The node-exponential LQ model on the substepped tail of a geometric grid: the pendulum
+// swing-up converges to the same cost and final state as with the exact RK4 Jacobians (the
+// rollout, and so the cost, is the same composite RK4 in both).
+TEST(SlqSolver, NodeExponentialLinearizationSwingsUpLikeTheExactOne) {
+  auto dyn = std::make_shared<PendulumDynamics>();
+  const auto p = pendulumProblem(dyn);
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  const TimeGrid grid = TimeGrid::geometric(60, 4.0, 0.02);
+  double cost[2] = {0.0, 0.0};
+  Eigen::Vector2d final[2];
+  for (int node = 0; node < 2; ++node) {
+    SlqSettings settings;
+    settings.relative_cost_tolerance = 1e-7;
+    settings.max_integration_step = 0.03;
+    settings.linearization =
+        node ? SlqSettings::Linearization::kNodeExponential : SlqSettings::Linearization::kExactRk4;
+    SlqSolver solver(p, grid, settings);
+    const SlqResult r = solver.solve(0.0, Eigen::Vector2d(M_PI, 0.0), ref, 300);
+    ASSERT_EQ(r.status, SlqStatus::kConverged) << node << ": " << toString(r.status);
+    cost[node] = r.cost;
+    final[node] = solver.states().back();
+  }
+  EXPECT_NEAR(cost[1], cost[0], 1e-3 * cost[0]);
+  EXPECT_LT((final[1] - final[0]).norm(), 0.02);
+  EXPECT_LT(std::abs(std::remainder(final[1][0], 2 * M_PI)), 0.05);
+}
+
 TEST(SlqSolver, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
   // Double integrator moved 1 m in 2 s with |u| <= 0.8, below the unconstrained peak.
   Eigen::MatrixXd a(2, 2), b(2, 1);

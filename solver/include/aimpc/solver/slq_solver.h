@@ -56,9 +56,12 @@ struct SlqSettings {
   // The LQ model of an interval (step 2):
   //   kExactRk4: the exact Jacobians of the composite RK4 step of the rollout (the dynamics'
   //              derivatives at every stage of every substep: 4 per substep);
-  //   kNodeExponential: one linearization of f at the interval's start node (x_k, u_k),
-  //              discretized exactly for a zero-order hold (zoh_discretization.h: e^{A h}),
-  //              stable for any stiffness; the rollout stays composite RK4.
+  //   kNodeExponential: on the intervals the rollout splits into substeps (the long tail of a
+  //              geometric grid), one linearization of f at the interval's start node
+  //              (x_k, u_k), discretized exactly for a zero-order hold (zoh_discretization.h:
+  //              e^{A h}), stable for any stiffness; one-substep intervals (the front, where
+  //              the policy is used) keep the exact RK4 Jacobians. The rollout stays composite
+  //              RK4.
   enum class Linearization { kExactRk4, kNodeExponential };
   Linearization linearization = Linearization::kExactRk4;
 };
