@@ -29,8 +29,7 @@ struct RunStats {
   long failures = 0;
 };
 
-RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, mpc::MpcSettings settings,
-             int threads) {
+RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, mpc::MpcSettings settings) {
   auto problem = ocp::makeRobotProblem(robot, ocp::defaultRobotProblemSettings(robot));
   if (o.problem == "ballbot-environment") {
     auto env = std::make_shared<ocp::RobotEnvironmentDynamics>(robot, "grasp");
@@ -45,7 +44,6 @@ RunStats run(const model::RobotModel& robot, const BenchMpcOptions& o, mpc::MpcS
       throw std::logic_error("bench environment parameters rejected");
     problem.dynamics = env;
   }
-  settings.slq.threads = threads;
   mpc::Mpc mpc(problem, settings);
   const int nv = robot.nv(), nx = robot.nx(), nu = robot.nu();
   const auto& w = robot.omniwheels();
@@ -120,8 +118,8 @@ std::string statsJson(const RunStats& s) {
 // The door task's own problem (`--problem door`): the light door with MIAC in the `sim` profile,
 // synchronous, as `aimpc run` builds it (environment model with the identified terms, the
 // end-effector cost, the guide); the update wall times from its timing rows.
-std::string doorStatsJson(const BenchMpcOptions& o, int threads, std::string& config_path,
-                          int& updates) {
+std::string doorStatsJson(const BenchMpcOptions& o, solver::Algorithm algorithm, int threads,
+                          std::string& config_path, int& updates) {
   RunCommandOptions command;
   command.scenario = "door_light";
   command.controller = "miac";
@@ -129,7 +127,8 @@ std::string doorStatsJson(const BenchMpcOptions& o, int threads, std::string& co
   sim::RunOptions run;
   std::string effective;
   prepareRun(command, run, effective);
-  run.mpc.slq.threads = threads;
+  run.mpc.solver.threads = threads;
+  run.mpc.solver.algorithm = algorithm;
   if (o.updates > 0)  // stop after that many updates instead of at the end of the task
     run.scenario.duration = o.updates * run.scenario.mpc_period - run.scenario.settle_time;
   if (run.scenario.duration <= 0.0)
@@ -159,19 +158,59 @@ std::string doorStatsJson(const BenchMpcOptions& o, int threads, std::string& co
       r.mpc_failures, r.succeeded(), r.max_tilt_deg, r.door_rmse_estimated_deg);
 }
 
+std::string threadsKey(int threads) {
+  return threads == 1   ? "one_thread"
+         : threads == 2 ? "two_threads"
+                        : fmt::format("threads_{}", threads);
+}
+
+solver::Algorithm algorithmNamed(const std::string& name) {
+  if (name == "slq") return solver::Algorithm::kSlq;
+  if (name == "sqp") return solver::Algorithm::kSqp;
+  throw std::invalid_argument("--solvers: unknown solver '" + name + "' (slq or sqp)");
+}
+
+// {"<threads key>": stats, ...} of one solver, and the same pairs without braces.
+template <class Stats>
+std::string bySolver(const BenchMpcOptions& o, const std::string& name, Stats&& stats,
+                     std::string& pairs) {
+  pairs.clear();
+  for (int threads : o.threads) {
+    if (!pairs.empty()) pairs += ", ";
+    pairs += fmt::format("\"{}\": {}", threadsKey(threads), stats(algorithmNamed(name), threads));
+  }
+  return "{" + pairs + "}";
+}
+
+// The JSON tail: the first solver's pairs at the top level, "solver" and "solvers".
+template <class Stats>
+std::string solversJson(const BenchMpcOptions& o, Stats&& stats) {
+  if (o.solvers.empty() || o.threads.empty())
+    throw std::invalid_argument("bench mpc: --solvers and --threads need at least one value");
+  std::string first_pairs, all, pairs;
+  for (size_t i = 0; i < o.solvers.size(); ++i) {
+    const std::string one = bySolver(o, o.solvers[i], stats, pairs);
+    if (i == 0) first_pairs = pairs;
+    all += fmt::format("{}\"{}\": {}", i ? ", " : "", o.solvers[i], one);
+  }
+  return fmt::format("\"solver\": \"{}\", {}, \"solvers\": {{{}}}", o.solvers.front(), first_pairs,
+                     all);
+}
+
 }  // namespace
 
 std::string benchMpc(const BenchMpcOptions& o) {
   if (o.problem == "door") {
     std::string config_path;
     int updates = 0;
-    const std::string one = doorStatsJson(o, 1, config_path, updates);
-    const std::string two = doorStatsJson(o, 2, config_path, updates);
+    const std::string tail = solversJson(o, [&](solver::Algorithm a, int threads) {
+      return doorStatsJson(o, a, threads, config_path, updates);
+    });
     return fmt::format(
         "{{\"benchmark\": \"mpc\", \"problem\": \"door\", \"scenario\": \"door_light\", "
         "\"controller\": \"miac\", \"mpc_period_s\": 0.005, \"updates\": {}, \"config\": "
-        "\"{}\", \"one_thread\": {}, \"two_threads\": {}}}",
-        updates, config_path, one, two);
+        "\"{}\", {}}}",
+        updates, config_path, tail);
   }
   std::string file;
   if (o.problem == "ballbot-manipulator" || o.problem == "ballbot-environment")
@@ -194,18 +233,20 @@ std::string benchMpc(const BenchMpcOptions& o) {
   const solver::TimeGrid& grid = settings.grid;
   BenchMpcOptions circle = o;
   if (circle.updates <= 0) circle.updates = 600;
-  const RunStats one = run(robot, circle, settings, 1);
-  const RunStats two = run(robot, circle, settings, 2);
+  const std::string tail = solversJson(o, [&](solver::Algorithm a, int threads) {
+    mpc::MpcSettings s = settings;
+    s.solver.algorithm = a;
+    s.solver.threads = threads;
+    return statsJson(run(robot, circle, s));
+  });
   return fmt::format(
       "{{\"benchmark\": \"mpc\", \"problem\": \"{}\", \"nx\": {}, \"nu\": {}, \"horizon_s\": "
       "{:.3f}, "
       "\"intervals\": {}, \"first_step_s\": {:.4f}, \"last_step_s\": {:.4f}, "
       "\"mpc_period_s\": 0.005, \"updates\": {}, "
-      "\"iterations_per_update\": {}, \"config\": \"{}\", \"one_thread\": {}, "
-      "\"two_threads\": {}}}",
+      "\"iterations_per_update\": {}, \"config\": \"{}\", {}}}",
       o.problem, robot.nx(), robot.nu(), grid.horizon(), grid.intervals(), grid.steps.front(),
-      grid.steps.back(), circle.updates, settings.iterations_per_update, config_path,
-      statsJson(one), statsJson(two));
+      grid.steps.back(), circle.updates, settings.iterations_per_update, config_path, tail);
 }
 
 }  // namespace aimpc::apps

@@ -11,10 +11,15 @@
 // `overruns` the updates longer than the 5 ms period (no split); `updates` > 0 ends the run
 // after that many (settling included).
 // Per-update wall time p50/p99/max and the split (rollout, linearization, backward pass, line
-// search), with 1 and 2 threads, printed as one JSON object.
+// search) for every solver of --solvers (default slq, sqp: solver.algorithm of the config
+// replaced) and every worker-thread count of --threads (default 1, 2), printed as one JSON
+// object: the first solver's figures under the top-level keys `one_thread`, `two_threads`
+// (`threads_<n>` for other counts) with its name in `solver`, every solver's under
+// `solvers.<name>`.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace aimpc::apps {
 
@@ -22,6 +27,8 @@ struct BenchMpcOptions {
   std::string problem = "ballbot-manipulator";  // or "ballbot-environment", "ballbot-base", "door"
   int updates = 0;                              // 0 = 600 (door: the whole scenario, 2200 updates)
   std::string config;  // MPC settings YAML; empty = config/mpc.yaml (threads set to 1 and 2)
+  std::vector<std::string> solvers = {"slq", "sqp"};  // solver.algorithm values
+  std::vector<int> threads = {1, 2};                  // solver.threads values
 };
 
 std::string benchMpc(const BenchMpcOptions& options);

@@ -113,6 +113,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(10, 1000000));
   bench_mpc->add_option("--config", mpc.config, "MPC settings YAML (default config/mpc.yaml)")
       ->check(CLI::ExistingFile);
+  bench_mpc
+      ->add_option("--solvers", mpc.solvers,
+                   "solvers to time, the first one in the top-level keys (default slq,sqp)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"slq", "sqp"}));
+  bench_mpc->add_option("--threads", mpc.threads, "worker thread counts to time (default 1,2)")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 64));
 
   aimpc::apps::BenchPaperOptions paper;
   auto* bench_paper = bench->add_subcommand(

@@ -47,36 +47,39 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
   if (max_step > 0.0 && max_step < kMinStep)
     grid.reject("max_integration_step", "must be 0 (one RK4 step per interval) or in [" +
                                             text(kMinStep) + ", 1], got " + text(max_step));
-  s.slq.max_integration_step = max_step;
+  s.solver.max_integration_step = max_step;
   s.iterations_per_update = node.integer("iterations_per_update", 1, 1000);
   const YamlNode solver = node.child("solver");
-  s.slq.threads = solver.integer("threads", 1, 64);
-  s.slq.linearization = solver.choiceOr("linearization", "exact_rk4",
-                                        {"exact_rk4", "node_exponential"}) == "node_exponential"
-                            ? solver::SlqSettings::Linearization::kNodeExponential
-                            : solver::SlqSettings::Linearization::kExactRk4;
-  s.slq.relative_cost_tolerance =
+  s.solver.algorithm = solver.choiceOr("algorithm", "slq", {"slq", "sqp"}) == "sqp"
+                           ? solver::Algorithm::kSqp
+                           : solver::Algorithm::kSlq;
+  s.solver.threads = solver.integer("threads", 1, 64);
+  s.solver.linearization = solver.choiceOr("linearization", "exact_rk4",
+                                           {"exact_rk4", "node_exponential"}) == "node_exponential"
+                               ? solver::Linearization::kNodeExponential
+                               : solver::Linearization::kExactRk4;
+  s.solver.relative_cost_tolerance =
       solver.number("relative_cost_tolerance", Range{0.0, 1.0, false, true});
   const YamlNode ls = solver.child("line_search");
-  s.slq.min_step = ls.number("min_step", inRange(1e-6, 1.0));
-  s.slq.step_factor = ls.number("step_factor", inRange(0.01, 0.99));
-  s.slq.armijo = ls.number("armijo", Range{0.0, 1.0, false, false});
+  s.solver.min_step = ls.number("min_step", inRange(1e-6, 1.0));
+  s.solver.step_factor = ls.number("step_factor", inRange(0.01, 0.99));
+  s.solver.armijo = ls.number("armijo", Range{0.0, 1.0, false, false});
   const YamlNode reg = solver.child("regularization");
-  s.slq.initial_regularization = reg.number("initial", inRange(0.0, 1e12));
-  s.slq.min_regularization = reg.number("min", inRange(0.0, 1e12));
-  s.slq.max_regularization = reg.number("max", Range{0.0, 1e12, false, true});
-  s.slq.regularization_factor = reg.number("factor", inRange(1.5, 1000.0));
+  s.solver.initial_regularization = reg.number("initial", inRange(0.0, 1e12));
+  s.solver.min_regularization = reg.number("min", inRange(0.0, 1e12));
+  s.solver.max_regularization = reg.number("max", Range{0.0, 1e12, false, true});
+  s.solver.regularization_factor = reg.number("factor", inRange(1.5, 1000.0));
   if (node.errorCount() == 0) {  // the cross-field checks, on values read without error
-    if (s.slq.min_regularization > s.slq.max_regularization)
+    if (s.solver.min_regularization > s.solver.max_regularization)
       reg.reject("min", "must not exceed max");
-    if (s.slq.initial_regularization > s.slq.max_regularization)
+    if (s.solver.initial_regularization > s.solver.max_regularization)
       reg.reject("initial", "must not exceed max");
     // alpha = 1, step_factor, step_factor^2, ... down to min_step: rollouts per line search
     const double trials =
-        std::floor(std::log(s.slq.min_step) / std::log(s.slq.step_factor) + 1e-9) + 1.0;
+        std::floor(std::log(s.solver.min_step) / std::log(s.solver.step_factor) + 1e-9) + 1.0;
     if (trials > kMaxLineSearchTrials)
-      ls.reject("min_step", "min_step " + text(s.slq.min_step) + " and step_factor " +
-                                text(s.slq.step_factor) + " make " + count(trials) +
+      ls.reject("min_step", "min_step " + text(s.solver.min_step) + " and step_factor " +
+                                text(s.solver.step_factor) + " make " + count(trials) +
                                 " line-search rollouts; the limit is " +
                                 std::to_string(kMaxLineSearchTrials));
     if (first_step * intervals > horizon * (1 + 1e-12)) {

@@ -2,7 +2,7 @@
 
 namespace aimpc::mpc {
 
-void copySolution(const solver::SlqSolver& s, Policy& p) {
+void copySolution(const solver::OcpSolver& s, Policy& p) {
   p.times = s.times();
   p.x = s.states();
   p.u = s.inputs();
@@ -10,21 +10,22 @@ void copySolution(const solver::SlqSolver& s, Policy& p) {
 }
 
 Mpc::Mpc(const ocp::OptimalControlProblem& problem, MpcSettings settings)
-    : settings_(std::move(settings)), solver_(problem, settings_.grid, settings_.slq) {}
+    : settings_(std::move(settings)),
+      solver_(solver::makeOcpSolver(problem, settings_.grid, settings_.solver)) {}
 
 MpcUpdate Mpc::update(double t, ocp::ConstVectorRef x, const ocp::Reference& ref) {
   MpcUpdate out;
-  const bool warm = solver_.hasSolution();
-  out.solve = solver_.solve(t, x, ref, settings_.iterations_per_update);
+  const bool warm = solver_->hasSolution();
+  out.solve = solver_->solve(t, x, ref, settings_.iterations_per_update);
   if (warm && !solver::succeeded(out.solve.status) && x.allFinite()) {
-    solver_.reset();
-    out.solve = solver_.solve(t, x, ref, settings_.iterations_per_update);
+    solver_->reset();
+    out.solve = solver_->solve(t, x, ref, settings_.iterations_per_update);
     out.restarted = true;
     ++restarts_;
   }
   ++updates_;
-  if (solver::succeeded(out.solve.status) && solver_.hasSolution()) {
-    copySolution(solver_, policy_);
+  if (solver::succeeded(out.solve.status) && solver_->hasSolution()) {
+    copySolution(*solver_, policy_);
     policy_.update_index = updates_ - 1;
     out.published = true;
   } else {

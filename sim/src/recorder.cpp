@@ -5,13 +5,13 @@
 namespace aimpc::sim {
 
 // The logged codes are the enum's values (docs/log-format.md): they must not move.
-static_assert(static_cast<int>(solver::SlqStatus::kConverged) == 0 &&
-              static_cast<int>(solver::SlqStatus::kIterationLimit) == 1 &&
-              static_cast<int>(solver::SlqStatus::kNoDescent) == 2 &&
-              static_cast<int>(solver::SlqStatus::kNonFinite) == 3 &&
-              static_cast<int>(solver::SlqStatus::kRegularizationLimit) == 4);
+static_assert(static_cast<int>(solver::SolverStatus::kConverged) == 0 &&
+              static_cast<int>(solver::SolverStatus::kIterationLimit) == 1 &&
+              static_cast<int>(solver::SolverStatus::kNoDescent) == 2 &&
+              static_cast<int>(solver::SolverStatus::kNonFinite) == 3 &&
+              static_cast<int>(solver::SolverStatus::kRegularizationLimit) == 4);
 
-int mpcStatusCode(solver::SlqStatus status) {
+int mpcStatusCode(solver::SolverStatus status) {
   return static_cast<int>(status);
 }
 

@@ -13,8 +13,8 @@ TEST(MpcSettings, ShippedFileLoads) {
   EXPECT_NEAR(s.grid.horizon(), 1.5, 1e-12);
   EXPECT_NEAR(s.grid.steps.front(), 0.02, 1e-3);
   EXPECT_EQ(s.iterations_per_update, 1);
-  EXPECT_DOUBLE_EQ(s.slq.min_step, 0.1);
-  EXPECT_DOUBLE_EQ(s.slq.max_integration_step, 0.03);
+  EXPECT_DOUBLE_EQ(s.solver.min_step, 0.1);
+  EXPECT_DOUBLE_EQ(s.solver.max_integration_step, 0.03);
 }
 
 std::string errorOf(const std::string& yaml) {
@@ -57,6 +57,21 @@ TEST(MpcSettings, RejectsBadValuesNamingTheKey) {
             "mpc.yaml:12: horizn: unknown key (did you mean 'horizon'?)");
   EXPECT_EQ(errorOf(std::string(s).replace(s.find("armijo: 1.0e-4"), 14, "armijo: .nan")),
             "mpc.yaml:10: solver.line_search.armijo: must be finite");
+  const std::string with_algorithm =
+      std::string(s).replace(s.find("threads: 1"), 10, "threads: 1\n  algorithm: ilqr");
+  EXPECT_EQ(errorOf(with_algorithm).substr(0, 39), "mpc.yaml:9: solver.algorithm: must be o");
+  EXPECT_NE(errorOf(with_algorithm).find("slq"), std::string::npos) << errorOf(with_algorithm);
+  EXPECT_NE(errorOf(with_algorithm).find("sqp"), std::string::npos) << errorOf(with_algorithm);
+}
+
+// solver.algorithm picks the solver (optional: SLQ without it, as the paper).
+TEST(MpcSettings, AlgorithmSelectsTheSolver) {
+  std::string s = kValid;
+  EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,
+            solver::Algorithm::kSlq);
+  s.replace(s.find("threads: 1"), 10, "threads: 1\n  algorithm: sqp");
+  EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,
+            solver::Algorithm::kSqp);
 }
 
 std::string with(const std::string& from, const std::string& to) {
@@ -115,7 +130,7 @@ TEST(MpcSettings, WorkPerUpdateIsBounded) {
       readMpcSettings(loadYamlFile(configDirectory() + "/mpc.yaml").root());
   int substeps = 0;
   for (double h : shipped.grid.steps)
-    substeps += solver::rk4Substeps(h, shipped.slq.max_integration_step);
+    substeps += solver::rk4Substeps(h, shipped.solver.max_integration_step);
   EXPECT_EQ(substeps, 68);
   EXPECT_LE(substeps * shipped.iterations_per_update, kMaxSubstepsPerUpdate / 100);
   // Line searches are bounded too: alpha from 1 by step_factor down to min_step.

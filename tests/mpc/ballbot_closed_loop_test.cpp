@@ -1,7 +1,7 @@
 // MPC in closed loop with the planning model itself as the plant (RK4 at 1 ms, MPC every 5 ms,
 // policy tau = u*(t) + K(t)(x - x*(t)) torque-limited at 1 kHz): the ballbot manipulator holds
 // its balance and moves the base 1 m; between slow updates the policy's feedback alone keeps it
-// up (the sign of the law); warm start cuts iterations; no allocation per update.
+// up (the sign of the law); with either solver (SLQ, multiple-shooting SQP).
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -15,6 +15,18 @@
 namespace aimpc::mpc {
 namespace {
 
+class BallbotClosedLoop : public ::testing::TestWithParam<solver::Algorithm> {
+ protected:
+  MpcSettings settings() const {
+    MpcSettings s;
+    s.solver.algorithm = GetParam();
+    return s;
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Solvers, BallbotClosedLoop,
+                         ::testing::Values(solver::Algorithm::kSlq, solver::Algorithm::kSqp),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
 struct ClosedLoop {
   testing::PlanningModel p;
   ocp::OptimalControlProblem problem =
@@ -27,13 +39,13 @@ struct ClosedLoop {
   }
 };
 
-TEST(BallbotClosedLoop, HoldsBalanceAndMovesTheBaseOneMetre) {
+TEST_P(BallbotClosedLoop, HoldsBalanceAndMovesTheBaseOneMetre) {
   ClosedLoop c;
   const auto& robot = c.p.robot;
   Eigen::VectorXd target = c.x0;
   target[robot.dofIndex("ball_x")] = 1.0;
   c.ref.setConstant(target, Eigen::VectorXd::Zero(robot.nu()));
-  Mpc mpc(c.problem, MpcSettings{});
+  Mpc mpc(c.problem, settings());
   auto plant = c.problem.dynamics->createData();
   solver::Rk4Workspace rk4(robot.nx(), robot.nu());
   Eigen::VectorXd x = c.x0, u(robot.nu()), xn(robot.nx());
@@ -64,11 +76,11 @@ TEST(BallbotClosedLoop, HoldsBalanceAndMovesTheBaseOneMetre) {
 
 // MPC updates only every 100 ms from a base tilted by 3 deg: between updates the robot is held by
 // the policy's feedback alone, so it falls when the law's sign is not the solver's.
-TEST(BallbotClosedLoop, FeedbackAloneHoldsTheBalanceBetweenSlowUpdates) {
+TEST_P(BallbotClosedLoop, FeedbackAloneHoldsTheBalanceBetweenSlowUpdates) {
   ClosedLoop c;
   const auto& robot = c.p.robot;
   c.ref.setConstant(c.x0, Eigen::VectorXd::Zero(robot.nu()));
-  Mpc mpc(c.problem, MpcSettings{});
+  Mpc mpc(c.problem, settings());
   auto plant = c.problem.dynamics->createData();
   solver::Rk4Workspace rk4(robot.nx(), robot.nu());
   Eigen::VectorXd x = c.x0, u(robot.nu()), xn(robot.nx());

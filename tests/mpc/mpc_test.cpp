@@ -38,7 +38,7 @@ struct PendulumSetup {
 MpcSettings convergingSettings() {
   MpcSettings s;
   s.grid = solver::TimeGrid::uniform(30, 1.5);
-  s.slq.relative_cost_tolerance = 1e-6;
+  s.solver.relative_cost_tolerance = 1e-6;
   s.iterations_per_update = 50;
   return s;
 }
@@ -55,8 +55,8 @@ TEST(Mpc, WarmStartCutsIterations) {
   const MpcUpdate warm = cold.update(0.005, x1, p.ref);
   Mpc fresh(p.problem, convergingSettings());
   const MpcUpdate from_scratch = fresh.update(0.005, x1, p.ref);
-  ASSERT_EQ(warm.solve.status, solver::SlqStatus::kConverged);
-  ASSERT_EQ(from_scratch.solve.status, solver::SlqStatus::kConverged);
+  ASSERT_EQ(warm.solve.status, solver::SolverStatus::kConverged);
+  ASSERT_EQ(from_scratch.solve.status, solver::SolverStatus::kConverged);
   EXPECT_LT(warm.solve.iterations, from_scratch.solve.iterations)
       << "warm " << warm.solve.iterations << " cold " << from_scratch.solve.iterations;
   EXPECT_NEAR(warm.solve.cost, from_scratch.solve.cost, 1e-3 * from_scratch.solve.cost);
@@ -72,7 +72,7 @@ TEST(Mpc, NonFiniteDynamicsFailAndKeepTheLastGoodPolicy) {
   p.dyn->inject_nan = true;
   const MpcUpdate bad = mpc.update(0.005, Eigen::Vector2d(0.29, 0), p.ref);
   EXPECT_FALSE(bad.published);
-  EXPECT_EQ(bad.solve.status, solver::SlqStatus::kNonFinite);
+  EXPECT_EQ(bad.solve.status, solver::SolverStatus::kNonFinite);
   EXPECT_EQ(mpc.failures(), 1);
   EXPECT_EQ(mpc.policy().update_index, before.update_index);
   EXPECT_EQ(mpc.policy().times, before.times);
@@ -212,7 +212,7 @@ TEST(MpcThread, PostedParametersReachTheModelWithoutAllocation) {
 MpcSettings shippedGrid() {
   MpcSettings s =
       config::readMpcSettings(config::loadYamlFile(config::configDirectory() + "/mpc.yaml").root());
-  EXPECT_GT(s.slq.max_integration_step, 0.0);
+  EXPECT_GT(s.solver.max_integration_step, 0.0);
   return s;
 }
 
@@ -223,21 +223,23 @@ TEST(Mpc, BallbotUpdateAllocatesNothingAfterWarmUp) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(pm.robot.nx());
   x[pm.robot.dofIndex("shoulder_pitch")] = 0.3;
   ref.setConstant(x, Eigen::VectorXd::Zero(pm.robot.nu()));
-  for (int threads : {1, 2}) {
-    MpcSettings s = shippedGrid();
-    s.slq.threads = threads;
-    Mpc mpc(problem, s);
-    Eigen::VectorXd u(pm.robot.nu());
-    for (int i = 0; i < 3; ++i)
-      mpc.update(0.005 * i, x, ref);
-    testing::AllocationScope scope;
-    for (int i = 3; i < 13; ++i) {
-      x[0] += 1e-4;
-      ASSERT_TRUE(mpc.update(0.005 * i, x, ref).published);
-      ASSERT_TRUE(mpc.policy().evaluate(0.005 * i + 0.001, x, u));
+  for (const auto algorithm : {solver::Algorithm::kSlq, solver::Algorithm::kSqp})
+    for (int threads : {1, 2}) {
+      MpcSettings s = shippedGrid();
+      s.solver.threads = threads;
+      s.solver.algorithm = algorithm;
+      Mpc mpc(problem, s);
+      Eigen::VectorXd u(pm.robot.nu());
+      for (int i = 0; i < 3; ++i)
+        mpc.update(0.005 * i, x, ref);
+      testing::AllocationScope scope;
+      for (int i = 3; i < 13; ++i) {
+        x[0] += 1e-4;
+        ASSERT_TRUE(mpc.update(0.005 * i, x, ref).published);
+        ASSERT_TRUE(mpc.policy().evaluate(0.005 * i + 0.001, x, u));
+      }
+      EXPECT_EQ(scope.count(), 0u) << toString(algorithm) << ", " << threads << " thread(s)";
     }
-    EXPECT_EQ(scope.count(), 0u) << threads << " thread(s)";
-  }
 }
 
 // The same with the robot-environment model (eq. 8 plus the guide) whose parameters change
@@ -259,18 +261,22 @@ TEST(Mpc, BallbotEnvironmentUpdateAllocatesNothingAfterWarmUp) {
   e.guide_stiffness = 2000.0;
   e.guide_damping = 400.0;
   e.guide_anchor = Eigen::Vector3d(0.4, 0.0, 1.16);
-  Mpc mpc(problem, shippedGrid());
-  for (int i = 0; i < 3; ++i) {
-    env->setParameters(e, 0.005);
-    mpc.update(0.005 * i, x, ref);
+  for (const auto algorithm : {solver::Algorithm::kSlq, solver::Algorithm::kSqp}) {
+    MpcSettings s = shippedGrid();
+    s.solver.algorithm = algorithm;
+    Mpc mpc(problem, s);
+    for (int i = 0; i < 3; ++i) {
+      env->setParameters(e, 0.005);
+      mpc.update(0.005 * i, x, ref);
+    }
+    testing::AllocationScope scope;
+    for (int i = 3; i < 13; ++i) {
+      e.virtual_force.x() = 0.1 * i;
+      env->setParameters(e, 0.005);
+      ASSERT_TRUE(mpc.update(0.005 * i, x, ref).published);
+    }
+    EXPECT_EQ(scope.count(), 0u) << toString(algorithm);
   }
-  testing::AllocationScope scope;
-  for (int i = 3; i < 13; ++i) {
-    e.virtual_force.x() = 0.1 * i;
-    env->setParameters(e, 0.005);
-    ASSERT_TRUE(mpc.update(0.005 * i, x, ref).published);
-  }
-  EXPECT_EQ(scope.count(), 0u);
 }
 
 }  // namespace

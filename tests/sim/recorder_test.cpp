@@ -99,17 +99,17 @@ TEST(RecorderTiming, StatusIsTheSolverStatusAsAnInteger) {
   control::MpcUpdateInfo u;
   u.time = 0.005;
   u.solve_ms = 2.5;
-  u.status = solver::SlqStatus::kIterationLimit;
+  u.status = solver::SolverStatus::kIterationLimit;
   u.iterations = 1;
   u.cost = 10.0;
   r.timingRow(u);
-  u.status = solver::SlqStatus::kNonFinite;
+  u.status = solver::SolverStatus::kNonFinite;
   r.timingRow(u);
   r.flush();
   EXPECT_EQ(timing.str(),
             "time_s,solve_ms,status,iterations,cost\n0.005,2.5,1,1,10\n0.005,2.5,3,1,10\n");
-  EXPECT_EQ(mpcStatusCode(solver::SlqStatus::kConverged), 0);
-  EXPECT_EQ(mpcStatusCode(solver::SlqStatus::kRegularizationLimit), 4);
+  EXPECT_EQ(mpcStatusCode(solver::SolverStatus::kConverged), 0);
+  EXPECT_EQ(mpcStatusCode(solver::SolverStatus::kRegularizationLimit), 4);
 }
 
 // A short balance on the ballbot: every row's task_time_s is time_s - settle_time, and

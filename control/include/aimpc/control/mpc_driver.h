@@ -22,7 +22,7 @@ struct MpcUpdateInfo {
   bool valid = false;
   double time = 0.0;      // [s] observation time
   double solve_ms = 0.0;  // [ms] wall time of the update
-  solver::SlqStatus status = solver::SlqStatus::kConverged;
+  solver::SolverStatus status = solver::SolverStatus::kConverged;
   int iterations = 0;
   double cost = 0.0;
   bool published = false, restarted = false;

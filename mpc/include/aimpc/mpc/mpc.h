@@ -1,6 +1,7 @@
-// Receding-horizon MPC over the SLQ solver (paper section II): every update takes the measured
-// (t, x) and the current references, warm-starts from the previous solution shifted in time,
-// runs `iterations_per_update` SLQ iterations (default 1, as the paper) and, when the solve
+// Receding-horizon MPC (paper section II) over the solver that settings.solver.algorithm names
+// (solver/ocp_solver.h: SLQ as the paper, or the multiple-shooting SQP): every update takes the
+// measured (t, x) and the current references, warm-starts from the previous solution shifted in
+// time, runs `iterations_per_update` iterations (default 1, as the paper) and, when the solve
 // succeeded, publishes a new Policy. A failed warm-started update (the shifted solution rolled
 // out from the new state diverged, or the regularization limit was hit) is retried at once from
 // a cold start (solver reset: Riccati gains around the measured state), because a diverged warm
@@ -10,20 +11,22 @@
 // update(); nothing is rebuilt. No allocation per update after the first one.
 #pragma once
 
+#include <memory>
 #include "aimpc/mpc/policy.h"
 #include "aimpc/ocp/problem.h"
-#include "aimpc/solver/slq_solver.h"
+
+#include "aimpc/solver/ocp_solver.h"
 
 namespace aimpc::mpc {
 
 struct MpcSettings {
   solver::TimeGrid grid = solver::TimeGrid::geometric(40, 1.5, 0.01);
-  solver::SlqSettings slq;
+  solver::SolverSettings solver;
   int iterations_per_update = 1;
 };
 
 struct MpcUpdate {
-  solver::SlqResult solve;
+  solver::SolverResult solve;
   bool published = false;
   bool restarted = false;  // the warm start failed and this update solved from a cold start
 };
@@ -35,8 +38,8 @@ class Mpc {
   // The last published policy (empty before the first success).
   const Policy& policy() const { return policy_; }
   // Forget the warm start (the next update solves from the reference inputs).
-  void reset() { solver_.reset(); }
-  const solver::SlqSolver& solver() const { return solver_; }
+  void reset() { solver_->reset(); }
+  const solver::OcpSolver& solver() const { return *solver_; }
   const MpcSettings& settings() const { return settings_; }
   long updates() const { return updates_; }
   long failures() const { return failures_; }
@@ -45,12 +48,12 @@ class Mpc {
  private:
   void publish();
   MpcSettings settings_;
-  solver::SlqSolver solver_;
+  std::unique_ptr<solver::OcpSolver> solver_;
   Policy policy_;
   long updates_ = 0, failures_ = 0, restarts_ = 0;
 };
 
 // Copies the solver's solution into a policy (same sizes: no allocation).
-void copySolution(const solver::SlqSolver& solver, Policy& policy);
+void copySolution(const solver::OcpSolver& solver, Policy& policy);
 
 }  // namespace aimpc::mpc

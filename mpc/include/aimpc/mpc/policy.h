@@ -1,8 +1,8 @@
 // The policy an MPC update publishes (DESIGN.md section 6): node times t_k, planned states x_k,
 // inputs u_k and feedback gains K_k. The low level evaluates, at the simulation rate,
 //   tau = u*(t) + K(t) (x - x*(t)),
-// the solver's own feedback law (K = -Q_uu^-1 Q_ux of slq_solver.h acts on the deviation from the
-// plan, as in its rollout; the paper's tau* + Kp (q* - q) + Kd (qdot* - qdot) is the same law
+// the solver's own feedback law (K = -Q_uu^-1 Q_ux of solver/riccati.h acts on the deviation from
+// the plan, as in its rollout; the paper's tau* + Kp (q* - q) + Kd (qdot* - qdot) is the same law
 // with [Kp Kd] = -K),
 // with x*(t) linear between nodes and u*, K held over each interval [t_k, t_{k+1}) (the
 // zero-order hold the solver planned with); before t_0 the first node, after the horizon the

@@ -21,12 +21,12 @@
 
 namespace aimpc::sim {
 
-// mpc_status in log.csv and status in timing.csv: the solver::SlqStatus value as an integer
+// mpc_status in log.csv and status in timing.csv: the solver::SolverStatus value as an integer
 // (0 converged, 1 iteration limit, 2 no descent, 3 non-finite, 4 regularization limit), or one
 // of these codes of the recorder's own.
 inline constexpr int kMpcStatusNone = -1;   // no synchronous MPC update yet
 inline constexpr int kMpcStatusAsync = -2;  // real-time mode: the MPC thread's updates, not logged
-int mpcStatusCode(solver::SlqStatus status);
+int mpcStatusCode(solver::SolverStatus status);
 
 // Unit suffix of a dof's position and rate columns ("m", "m_s" or "rad", "rad_s"), of an input's
 // torque columns ("nm", or "n" for a joint input on a prismatic dof).

@@ -1,6 +1,9 @@
-// SLQ solver: exactness on a linear-quadratic problem (one iteration = dense KKT solution),
-// convergence on a nonlinear swing-up, relaxed-barrier torque limits, NaN rejection.
-#include "aimpc/solver/slq_solver.h"
+// The contract of every solver of the optimal control problem (ocp_solver.h), run over SLQ and
+// the multiple-shooting SQP: exactness on a linear-quadratic problem (one iteration = dense KKT
+// solution), convergence on a nonlinear swing-up, relaxed-barrier torque limits, NaN rejection,
+// stiff modes with substeps, the same result with one and two threads; and SQP against SLQ.
+#include "aimpc/solver/ocp_solver.h"
+#include "aimpc/solver/sqp_solver.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +20,18 @@ namespace {
 using testing::LinearDynamics;
 using testing::PendulumDynamics;
 
+class OcpSolverContract : public ::testing::TestWithParam<Algorithm> {
+ protected:
+  std::unique_ptr<OcpSolver> make(const ocp::OptimalControlProblem& p, const TimeGrid& grid,
+                                  SolverSettings settings) const {
+    settings.algorithm = GetParam();
+    return makeOcpSolver(p, grid, settings);
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Solvers, OcpSolverContract,
+                         ::testing::Values(Algorithm::kSlq, Algorithm::kSqp),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
 // RK4 of a linear system is linear: x+ = Phi x + Gamma u with the truncated series below.
 void rk4Matrices(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double h, Eigen::MatrixXd& phi,
                  Eigen::MatrixXd& gamma) {
@@ -26,7 +41,7 @@ void rk4Matrices(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double h, E
   gamma = h * (i + ha / 2 + ha * ha / 6 + ha * ha * ha / 24) * b;
 }
 
-TEST(SlqSolver, OneIterationSolvesLinearQuadraticProblemAsKkt) {
+TEST_P(OcpSolverContract, OneIterationSolvesLinearQuadraticProblemAsKkt) {
   const int nx = 4, nu = 2, n = 20;
   Eigen::MatrixXd a(nx, nx), b(nx, nu);
   a << 0, 1, 0, 0, 2, -0.1, 0.5, 0, 0, 0, 0, 1, -1, 0.3, -3, -0.2;
@@ -43,12 +58,13 @@ TEST(SlqSolver, OneIterationSolvesLinearQuadraticProblemAsKkt) {
       std::make_shared<ocp::QuadraticTrackingCost>("final", qfw, Eigen::VectorXd()));
   ocp::Reference ref(nx, nu);
   ref.setConstant(x_ref, u_ref);
-  SlqSettings settings;
+  SolverSettings settings;
   settings.initial_regularization = 0.0;
   settings.min_regularization = 0.0;
   const TimeGrid grid = TimeGrid::geometric(n, 2.0, 0.05);
-  SlqSolver solver(p, grid, settings);
-  const SlqResult r = solver.solve(0.0, x0, ref, 1);
+  const auto solver_ptr = make(p, grid, settings);
+  OcpSolver& solver = *solver_ptr;
+  const SolverResult r = solver.solve(0.0, x0, ref, 1);
   ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
   EXPECT_EQ(r.step, 1.0);
 
@@ -105,17 +121,18 @@ ocp::OptimalControlProblem pendulumProblem(std::shared_ptr<PendulumDynamics> dyn
   return p;
 }
 
-TEST(SlqSolver, SwingsPendulumUpFromRest) {
+TEST_P(OcpSolverContract, SwingsPendulumUpFromRest) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
   ocp::Reference ref(2, 1);
   ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
-  SlqSettings settings;
+  SolverSettings settings;
   settings.relative_cost_tolerance = 1e-7;
-  SlqSolver solver(p, TimeGrid::uniform(100, 4.0), settings);
+  const auto solver_ptr = make(p, TimeGrid::uniform(100, 4.0), settings);
+  OcpSolver& solver = *solver_ptr;
   const Eigen::Vector2d hanging(M_PI, 0.0);
-  const SlqResult r = solver.solve(0.0, hanging, ref, 200);
-  EXPECT_EQ(r.status, SlqStatus::kConverged) << toString(r.status) << " after " << r.iterations;
+  const SolverResult r = solver.solve(0.0, hanging, ref, 200);
+  EXPECT_EQ(r.status, SolverStatus::kConverged) << toString(r.status) << " after " << r.iterations;
   EXPECT_GT(r.iterations, 3);  // a real nonlinear solve, not a lucky first step
   std::cout << "swing-up: " << r.iterations << " iterations, cost " << r.cost << "\n";
   const Eigen::VectorXd& xf = solver.states().back();
@@ -126,7 +143,7 @@ TEST(SlqSolver, SwingsPendulumUpFromRest) {
 // The node-exponential LQ model on the substepped tail of a geometric grid: the pendulum
 // swing-up converges to the same cost and final state as with the exact RK4 Jacobians (the
 // rollout, and so the cost, is the same composite RK4 in both).
-TEST(SlqSolver, NodeExponentialLinearizationSwingsUpLikeTheExactOne) {
+TEST_P(OcpSolverContract, NodeExponentialLinearizationSwingsUpLikeTheExactOne) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
   ocp::Reference ref(2, 1);
@@ -135,23 +152,22 @@ TEST(SlqSolver, NodeExponentialLinearizationSwingsUpLikeTheExactOne) {
   double cost[2] = {0.0, 0.0};
   Eigen::Vector2d final[2];
   for (int node = 0; node < 2; ++node) {
-    SlqSettings settings;
+    SolverSettings settings;
     settings.relative_cost_tolerance = 1e-7;
     settings.max_integration_step = 0.03;
-    settings.linearization =
-        node ? SlqSettings::Linearization::kNodeExponential : SlqSettings::Linearization::kExactRk4;
-    SlqSolver solver(p, grid, settings);
-    const SlqResult r = solver.solve(0.0, Eigen::Vector2d(M_PI, 0.0), ref, 300);
-    ASSERT_EQ(r.status, SlqStatus::kConverged) << node << ": " << toString(r.status);
+    settings.linearization = node ? Linearization::kNodeExponential : Linearization::kExactRk4;
+    const auto solver = make(p, grid, settings);
+    const SolverResult r = solver->solve(0.0, Eigen::Vector2d(M_PI, 0.0), ref, 300);
+    ASSERT_EQ(r.status, SolverStatus::kConverged) << node << ": " << toString(r.status);
     cost[node] = r.cost;
-    final[node] = solver.states().back();
+    final[node] = solver->states().back();
   }
   EXPECT_NEAR(cost[1], cost[0], 1e-3 * cost[0]);
   EXPECT_LT((final[1] - final[0]).norm(), 0.02);
   EXPECT_LT(std::abs(std::remainder(final[1][0], 2 * M_PI)), 0.05);
 }
 
-TEST(SlqSolver, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
+TEST_P(OcpSolverContract, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
   // Double integrator moved 1 m in 2 s with |u| <= 0.8, below the unconstrained peak.
   Eigen::MatrixXd a(2, 2), b(2, 1);
   a << 0, 1, 0, 0;
@@ -167,14 +183,14 @@ TEST(SlqSolver, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
   ocp::Reference ref(2, 1);
   ref.setConstant(Eigen::Vector2d(1, 0), Eigen::VectorXd::Zero(1));
   const TimeGrid grid = TimeGrid::uniform(40, 2.0);
-  SlqSettings settings;
+  SolverSettings settings;
   settings.relative_cost_tolerance = 1e-9;
   settings.max_iterations = 100;
 
-  SlqSolver free_solver(p, grid, settings);
-  free_solver.solve(0.0, Eigen::Vector2d::Zero(), ref, 50);
+  const auto free_solver = make(p, grid, settings);
+  free_solver->solve(0.0, Eigen::Vector2d::Zero(), ref, 50);
   double peak = 0.0;
-  for (const auto& u : free_solver.inputs())
+  for (const auto& u : free_solver->inputs())
     peak = std::max(peak, std::abs(u[0]));
   ASSERT_GT(peak, limit * 1.3) << "the limit must bind";
 
@@ -182,8 +198,9 @@ TEST(SlqSolver, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
   pc.running.push_back(std::make_shared<ocp::BoxSoftConstraint>(
       "torque", 2, 1, std::vector<ocp::BoxBound>{{ocp::BoxBound::Kind::kInput, 0, -limit, limit}},
       1e-2, 1e-4));
-  SlqSolver solver(pc, grid, settings);
-  const SlqResult r = solver.solve(0.0, Eigen::Vector2d::Zero(), ref, 100);
+  const auto solver_ptr = make(pc, grid, settings);
+  OcpSolver& solver = *solver_ptr;
+  const SolverResult r = solver.solve(0.0, Eigen::Vector2d::Zero(), ref, 100);
   ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
   std::cout << "barrier solve: " << toString(r.status) << " after " << r.iterations
             << " iterations, cost " << r.cost << ", step " << r.step << "\n";
@@ -216,30 +233,31 @@ TEST(SlqSolver, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {
     }
     u = (u - 0.02 * grad).cwiseMax(-limit).cwiseMin(limit);
   }
-  Eigen::VectorXd u_slq(n);
+  Eigen::VectorXd u_ours(n);
   for (int k = 0; k < n; ++k)
-    u_slq[k] = solver.inputs()[k][0];
-  const double clamped = costOf(u, nullptr), ours = costOf(u_slq, nullptr);
+    u_ours[k] = solver.inputs()[k][0];
+  const double clamped = costOf(u, nullptr), ours = costOf(u_ours, nullptr);
   EXPECT_LT(ours, clamped * 1.03) << "ours " << ours << " clamped optimum " << clamped;
   EXPECT_GE(ours, clamped * (1 - 1e-6));
 }
 
-TEST(SlqSolver, NonFiniteDynamicsFailAndKeepTheLastSolution) {
+TEST_P(OcpSolverContract, NonFiniteDynamicsFailAndKeepTheLastSolution) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
   ocp::Reference ref(2, 1);
   ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
-  SlqSolver solver(p, TimeGrid::uniform(30, 1.5), SlqSettings{});
+  const auto solver_ptr = make(p, TimeGrid::uniform(30, 1.5), SolverSettings{});
+  OcpSolver& solver = *solver_ptr;
   ASSERT_TRUE(succeeded(solver.solve(0.0, Eigen::Vector2d(0.2, 0), ref, 3).status));
   const auto before = solver.inputs();
   dyn->inject_nan = true;
-  const SlqResult r = solver.solve(0.01, Eigen::Vector2d(0.2, 0), ref, 1);
-  EXPECT_EQ(r.status, SlqStatus::kNonFinite);
+  const SolverResult r = solver.solve(0.01, Eigen::Vector2d(0.2, 0), ref, 1);
+  EXPECT_EQ(r.status, SolverStatus::kNonFinite);
   EXPECT_FALSE(succeeded(r.status));
   for (const auto& u : solver.inputs())
     EXPECT_TRUE(u.allFinite());
   EXPECT_EQ(solver.solve(0.0, Eigen::Vector2d(std::nan(""), 0), ref, 1).status,
-            SlqStatus::kNonFinite);
+            SolverStatus::kNonFinite);
   (void)before;
 }
 
@@ -252,7 +270,7 @@ TEST(TimeGrid, GeometricSumsToHorizonAndGrows) {
   EXPECT_THROW(TimeGrid::geometric(30, 0.2, 0.01), std::invalid_argument);
 }
 
-TEST(SlqSolver, SubstepsMakeTheRolloutFollowAStiffMode) {
+TEST_P(OcpSolverContract, SubstepsMakeTheRolloutFollowAStiffMode) {
   // A fast mode driven by a slow oscillation: x1' = -65 x1 + x2 + u, (x2, x3) = (sin 2t, cos 2t).
   // On the 90 ms tail intervals one RK4 step multiplies x1's deviation from the driven response
   // by up to R(-5.9) = 29 (explicit RK4 is unstable there); with substeps of at most 30 ms the
@@ -272,10 +290,11 @@ TEST(SlqSolver, SubstepsMakeTheRolloutFollowAStiffMode) {
   const double d = 65.0 * 65.0 + 4.0, c = 2.0 / d;
   double worst[2] = {0.0, 0.0};
   for (int with_substeps = 0; with_substeps < 2; ++with_substeps) {
-    SlqSettings settings;
+    SolverSettings settings;
     settings.max_integration_step = with_substeps ? 0.03 : 0.0;
-    SlqSolver solver(p, grid, settings);
-    const SlqResult r = solver.solve(0.0, x0, ref, 1);
+    const auto solver_ptr = make(p, grid, settings);
+    OcpSolver& solver = *solver_ptr;
+    const SolverResult r = solver.solve(0.0, x0, ref, 1);
     ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
     for (int k = 0; k <= solver.intervals(); ++k) {
       const double t = solver.times()[k];
@@ -290,17 +309,82 @@ TEST(SlqSolver, SubstepsMakeTheRolloutFollowAStiffMode) {
   EXPECT_LT(worst[1], 1e-5);
 }
 
-TEST(SlqSolver, RejectsANegativeIntegrationStep) {
+TEST_P(OcpSolverContract, RejectsANegativeIntegrationStep) {
   ocp::OptimalControlProblem p;
   p.dynamics = std::make_shared<PendulumDynamics>();
-  SlqSettings settings;
+  SolverSettings settings;
   settings.max_integration_step = -0.01;
   try {
-    SlqSolver solver(p, TimeGrid::uniform(10, 1.0), settings);
+    make(p, TimeGrid::uniform(10, 1.0), settings);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "SlqSolver: max_integration_step must be finite and >= 0");
+    EXPECT_STREQ(e.what(), "solver: max_integration_step must be finite and >= 0");
   }
+}
+
+}  // namespace
+}  // namespace aimpc::solver
+
+namespace aimpc::solver {
+namespace {
+
+// Two worker threads split the interval models and (SQP) the trial evaluations; every sum is
+// taken in node order afterwards, so the iterates are bit-identical to one thread's.
+TEST_P(OcpSolverContract, TwoThreadsGiveTheSameIteratesAsOne) {
+  auto dyn = std::make_shared<testing::PendulumDynamics>();
+  const auto p = pendulumProblem(dyn);
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  std::vector<Eigen::VectorXd> states[2];
+  double cost[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    SolverSettings settings;
+    settings.threads = threads;
+    settings.max_integration_step = 0.03;
+    const auto solver = make(p, TimeGrid::geometric(40, 3.0, 0.02), settings);
+    SolverResult r;
+    for (int update = 0; update < 20; ++update)
+      r = solver->solve(0.005 * update, Eigen::Vector2d(M_PI - 0.01 * update, 0.0), ref, 2);
+    ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
+    states[threads - 1] = solver->states();
+    cost[threads - 1] = r.cost;
+  }
+  EXPECT_EQ(cost[0], cost[1]);
+  for (size_t k = 0; k < states[0].size(); ++k)
+    EXPECT_EQ(states[0][k], states[1][k]) << "node " << k;
+}
+
+// Both solvers solve the same discrete problem (composite RK4 dynamics, rectangle-rule cost):
+// converged, they reach the same optimum, and the SQP's defects are closed.
+TEST(SqpSolver, ConvergesToTheOptimumSlqFinds) {
+  auto dyn = std::make_shared<testing::PendulumDynamics>();
+  const auto p = pendulumProblem(dyn);
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  SolverSettings settings;
+  settings.relative_cost_tolerance = 1e-9;
+  settings.max_integration_step = 0.03;
+  const TimeGrid grid = TimeGrid::geometric(60, 4.0, 0.02);
+  settings.algorithm = Algorithm::kSlq;
+  const auto slq = makeOcpSolver(p, grid, settings);
+  const SolverResult rs = slq->solve(0.0, Eigen::Vector2d(M_PI, 0.0), ref, 300);
+  settings.algorithm = Algorithm::kSqp;
+  const auto sqp = makeOcpSolver(p, grid, settings);
+  const SolverResult rq = sqp->solve(0.0, Eigen::Vector2d(M_PI, 0.0), ref, 300);
+  ASSERT_EQ(rs.status, SolverStatus::kConverged) << toString(rs.status);
+  ASSERT_EQ(rq.status, SolverStatus::kConverged) << toString(rq.status);
+  std::cout << "swing-up: SLQ " << rs.iterations << " iterations, cost " << rs.cost << "; SQP "
+            << rq.iterations << " iterations, cost " << rq.cost << ", defects " << rq.defect_norm
+            << "\n";
+  EXPECT_LT(rq.defect_norm, SqpSolver::kMinDefect);
+  EXPECT_NEAR(rq.cost, rs.cost, 1e-5 * rs.cost);
+  double worst = 0.0;
+  for (int k = 0; k <= grid.intervals(); ++k)
+    worst = std::max(worst, (sqp->states()[k] - slq->states()[k]).cwiseAbs().maxCoeff());
+  EXPECT_LT(worst, 1e-3);
+  for (int k = 0; k < grid.intervals(); ++k)
+    EXPECT_LT((sqp->gains()[k] - slq->gains()[k]).norm(), 1e-2 * (1.0 + slq->gains()[k].norm()))
+        << "node " << k;
 }
 
 }  // namespace

@@ -1,0 +1,144 @@
+// The contract of the solvers of the optimal control problem of paper eqs. 1-4 on a fixed time
+// grid (DESIGN.md section 6), which the MPC drives through this one interface:
+//   SLQ (slq_solver.h): single shooting, the policy rolled out sequentially (the paper's solver);
+//   SQP (sqp_solver.h): multiple-shooting Gauss-Newton SQP, every interval integrated from its
+//                       own node (independent: parallel), the defects closed by the QP step.
+// Both share the OCP (costs, relaxed barriers, dynamics, grid), the interval model
+// (interval_model.h), the Riccati recursion (riccati.h) and the warm start: when t0 moved
+// forward since the last solve, the solution is first re-interpolated on the shifted grid.
+// The solution is a time-varying affine policy u = u_k + K_k (x - x_k) on the nodes t_k.
+// Nothing throws out of solve(); every failure is a status. A non-finite value anywhere rejects
+// the iteration and leaves the last accepted solution untouched. No allocation in solve()
+// after construction (per-thread workspaces are built once).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aimpc/ocp/problem.h"
+#include "aimpc/solver/interval_model.h"
+#include "aimpc/solver/riccati.h"
+#include "aimpc/solver/time_grid.h"
+#include "aimpc/solver/worker_pool.h"
+
+namespace aimpc::solver {
+
+enum class Algorithm { kSlq, kSqp };
+const char* toString(Algorithm algorithm);
+
+struct SolverSettings {
+  Algorithm algorithm = Algorithm::kSlq;
+  int max_iterations = 1;                 // per solve() call
+  double relative_cost_tolerance = 1e-3;  // |dJ| / |J| to stop
+  double min_step = 0.1;                  // smallest line-search step alpha tried
+  double step_factor = 0.5;               // alpha <- alpha * step_factor
+  double armijo = 1e-4;                   // sufficient decrease factor
+  double initial_regularization = 1e-6;   // mu on Q_uu [cost / input^2]
+  double min_regularization = 1e-8;
+  double max_regularization = 1e8;
+  double regularization_factor = 10.0;
+  int threads = 1;  // worker threads (1 = the caller's only)
+  // Longest RK4 substep [s] of an interval: h_k is integrated with ceil(h_k /
+  // max_integration_step) substeps (rk4.h); 0 = one step per interval.
+  double max_integration_step = 0.0;
+  Linearization linearization = Linearization::kExactRk4;  // interval_model.h
+};
+
+enum class SolverStatus {
+  kConverged,           // relative cost change below tolerance (SQP: and the defects closed)
+  kIterationLimit,      // ran max_iterations, still improving
+  kNoDescent,           // the line search found no acceptable step; solution unchanged
+  kNonFinite,           // NaN/Inf in rollout, derivatives or Riccati pass; solution unchanged
+  kRegularizationLimit  // Q_uu could not be made positive definite
+};
+const char* toString(SolverStatus status);
+inline bool succeeded(SolverStatus s) {
+  return s == SolverStatus::kConverged || s == SolverStatus::kIterationLimit ||
+         s == SolverStatus::kNoDescent;
+}
+
+struct SolverTimings {  // [us], summed over the iterations of one solve()
+  // SLQ: the rollout of the current policy; SQP: 0 (the nodes are the decision variables).
+  double rollout = 0;
+  double linearization = 0;  // interval models and cost quadratization (SQP: and the defects)
+  double backward_pass = 0;  // Riccati recursion (SQP: and the forward pass of the step)
+  double line_search = 0;    // trial rollouts (SLQ) or trial node evaluations (SQP)
+};
+
+struct SolverResult {
+  SolverStatus status = SolverStatus::kIterationLimit;
+  int iterations = 0;
+  double cost = 0.0;
+  double step = 0.0;         // last accepted alpha (0 when none)
+  double defect_norm = 0.0;  // SQP: |stacked defects|_2 of the solution (SLQ: 0)
+  SolverTimings timings;
+};
+
+class OcpSolver {
+ public:
+  virtual ~OcpSolver() = default;
+  OcpSolver(const OcpSolver&) = delete;
+  OcpSolver& operator=(const OcpSolver&) = delete;
+
+  // Fresh start: u_k = u_ref(t_k), K_k = 0 at the next solve.
+  void reset();
+  // Up to `iterations` iterations from the measured (t0, x0).
+  virtual SolverResult solve(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref,
+                             int iterations) = 0;
+
+  int intervals() const { return grid_.intervals(); }
+  const TimeGrid& grid() const { return grid_; }
+  const SolverSettings& settings() const { return settings_; }
+  const std::vector<double>& times() const { return t_; }            // N + 1
+  const std::vector<Eigen::VectorXd>& states() const { return x_; }  // N + 1
+  const std::vector<Eigen::VectorXd>& inputs() const { return u_; }  // N
+  const std::vector<Eigen::MatrixXd>& gains() const { return k_; }   // N, nu x nx
+  const std::vector<int>& substeps() const { return substeps_; }     // N: RK4 substeps
+  bool hasSolution() const { return has_solution_; }
+  double regularization() const { return mu_; }
+
+ protected:
+  // The problem must outlive the solver. Throws std::invalid_argument for bad settings.
+  OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid, SolverSettings settings);
+
+  struct Worker {
+    explicit Worker(const ocp::OptimalControlProblem& p);
+    ocp::ProblemData data;
+    IntervalWorkspace interval;
+    bool ok = true;
+  };
+  void setTimes(double t0);
+  // Re-interpolates x_, u_, k_ from the old node times onto t0 + offsets (t0 >= t_[0]).
+  void shiftTo(double t0);
+  // The interval models (a_, b_) and cost quadratizations (q_, qf_) at (x_, u_), in parallel;
+  // x_next (N, may be null) receives F(x_k, u_k). False when a value is not finite.
+  bool linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next);
+  // Riccati recursion with the Levenberg-Marquardt schedule of the settings (riccati.h).
+  RiccatiOutcome backward(const std::vector<Eigen::VectorXd>* defects, double& expected);
+  // Cold-start guess: x_k = x0, u_k = u_ref(t_k), K_k = 0.
+  void guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref);
+
+  const ocp::OptimalControlProblem& problem_;
+  TimeGrid grid_;
+  SolverSettings settings_;
+  int nx_, nu_, n_;
+  WorkerPool pool_;
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<double> weights_;  // work of each interval (its substeps) for the pool's chunks
+  bool has_solution_ = false;
+  double mu_;
+  std::vector<double> t_, offsets_;
+  std::vector<int> substeps_;
+  std::vector<Eigen::VectorXd> x_, u_, l_;
+  std::vector<Eigen::MatrixXd> k_, a_, b_;
+  std::vector<ocp::QuadraticApproximation> q_;
+  ocp::QuadraticApproximation qf_;
+  RiccatiRecursion riccati_;
+};
+
+// The solver that settings.algorithm names.
+std::unique_ptr<OcpSolver> makeOcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
+                                         const SolverSettings& settings);
+
+}  // namespace aimpc::solver

@@ -1,0 +1,61 @@
+// Riccati recursion of the LQ subproblem that both solvers of the optimal control problem solve
+// every iteration (SLQ: Farshidian et al. 2017; multiple-shooting SQP: Grandia et al. 2023,
+// "Perceptive locomotion through nonlinear model predictive control", section IV):
+//   min  sum_k 1/2 [dx; du]^T [Qxx Qux^T; Qux Quu]_k [dx; du] + qx_k^T dx + qu_k^T du
+//        + 1/2 dx_N^T Qf_xx dx_N + qf_x^T dx_N
+//   s.t. dx_{k+1} = A_k dx_k + B_k du_k + c_k,   k = 0..N-1,
+// with the defects c_k = F(x_k, u_k) - x_{k+1} of multiple shooting (c = 0 for single
+// shooting: SLQ). Backward, from S_N = Qf_xx, s_N = qf_x:
+//   s' = s_{k+1} + S_{k+1} c_k,
+//   Qx = qx + A^T s',  Qu = qu + B^T s',  Qxx = Qxx + A^T S A,  Quu = Quu + B^T S B + mu I,
+//   Qux = Qux + B^T S A,  l_k = -Quu^-1 Qu,  K_k = -Quu^-1 Qux,
+//   S_k = Qxx + Qux^T K_k (symmetrized),  s_k = Qx + K_k^T Qu;
+// and expected = sum_k l_k^T Qu_k (< 0 for a descent direction). Forward, from dx_0:
+//   du_k = l_k + K_k dx_k,  dx_{k+1} = A_k dx_k + B_k du_k + c_k.
+// Levenberg-Marquardt: when Quu + mu I is not positive definite at some k, mu grows by `factor`
+// (at least to 1e-9) and the pass restarts, up to mu_max; after a pass mu shrinks by `factor`
+// (not below mu_min). Dimensions: A nx x nx, B nx x nu, K nu x nx. No allocation.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <vector>
+
+#include "aimpc/ocp/cost.h"
+
+namespace aimpc::solver {
+
+struct Regularization {
+  double min = 1e-8, max = 1e8, factor = 10.0;  // [cost / input^2], [-]
+};
+
+enum class RiccatiOutcome { kOk, kRegularizationLimit, kNonFinite };
+
+class RiccatiRecursion {
+ public:
+  RiccatiRecursion(int nx, int nu);
+  // defects: nullptr for c = 0. mu [cost / input^2] in/out.
+  RiccatiOutcome backward(const std::vector<Eigen::MatrixXd>& a,
+                          const std::vector<Eigen::MatrixXd>& b,
+                          const std::vector<ocp::QuadraticApproximation>& q,
+                          const ocp::QuadraticApproximation& qf,
+                          const std::vector<Eigen::VectorXd>* defects, const Regularization& reg,
+                          double& mu, std::vector<Eigen::VectorXd>& l,
+                          std::vector<Eigen::MatrixXd>& k, double& expected);
+  // dx (N + 1, dx[0] given) and du (N) of the step; defects as in backward().
+  static void forward(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
+                      const std::vector<Eigen::VectorXd>* defects,
+                      const std::vector<Eigen::VectorXd>& l, const std::vector<Eigen::MatrixXd>& k,
+                      std::vector<Eigen::VectorXd>& dx, std::vector<Eigen::VectorXd>& du);
+
+ private:
+  bool pass(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
+            const std::vector<ocp::QuadraticApproximation>& q,
+            const ocp::QuadraticApproximation& qf, const std::vector<Eigen::VectorXd>* defects,
+            double mu, std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
+            double& expected, bool& non_finite);
+  Eigen::MatrixXd s_, sa_, sb_, qxx_, quu_, qux_;
+  Eigen::VectorXd sv_, qx_, qu_;
+  Eigen::LLT<Eigen::MatrixXd> quu_llt_;
+};
+
+}  // namespace aimpc::solver

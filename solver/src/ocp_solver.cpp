@@ -1,0 +1,161 @@
+#include "aimpc/solver/ocp_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "aimpc/solver/slq_solver.h"
+#include "aimpc/solver/sqp_solver.h"
+
+namespace aimpc::solver {
+
+const char* toString(Algorithm a) {
+  return a == Algorithm::kSqp ? "sqp" : "slq";
+}
+
+const char* toString(SolverStatus s) {
+  switch (s) {
+    case SolverStatus::kConverged:
+      return "converged";
+    case SolverStatus::kIterationLimit:
+      return "iteration_limit";
+    case SolverStatus::kNoDescent:
+      return "no_descent";
+    case SolverStatus::kNonFinite:
+      return "non_finite";
+    case SolverStatus::kRegularizationLimit:
+      return "regularization_limit";
+  }
+  return "unknown";
+}
+
+OcpSolver::Worker::Worker(const ocp::OptimalControlProblem& p)
+    : data(ocp::createProblemData(p)), interval(p.dynamics->nx(), p.dynamics->nu()) {}
+
+OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
+                     SolverSettings settings)
+    : problem_(problem),
+      grid_(std::move(grid)),
+      settings_(settings),
+      nx_(problem.dynamics->nx()),
+      nu_(problem.dynamics->nu()),
+      n_(grid_.intervals()),
+      pool_(settings.threads),
+      mu_(settings.initial_regularization),
+      riccati_(nx_, nu_) {
+  if (n_ < 1) throw std::invalid_argument("solver: the grid has no interval");
+  for (double h : grid_.steps)
+    if (!(h > 0.0) || !std::isfinite(h))
+      throw std::invalid_argument("solver: grid steps must be finite and > 0");
+  if (settings_.max_iterations < 1) throw std::invalid_argument("solver: max_iterations < 1");
+  if (!(settings_.min_step > 0.0 && settings_.min_step <= 1.0))
+    throw std::invalid_argument("solver: min_step must be in (0, 1]");
+  if (!(settings_.step_factor > 0.0 && settings_.step_factor < 1.0))
+    throw std::invalid_argument("solver: step_factor must be in (0, 1)");
+  if (!(settings_.max_integration_step >= 0.0) || !std::isfinite(settings_.max_integration_step))
+    throw std::invalid_argument("solver: max_integration_step must be finite and >= 0");
+  for (double h : grid_.steps)
+    substeps_.push_back(rk4Substeps(h, settings_.max_integration_step));
+  for (int s : substeps_)  // dynamics derivative evaluations of the interval model
+    weights_.push_back(settings_.linearization == Linearization::kExactRk4 || s == 1 ? 4.0 * s
+                                                                                     : 1.5 + s);
+  for (int w = 0; w < pool_.threads(); ++w)
+    workers_.push_back(std::make_unique<Worker>(problem));
+  t_.assign(n_ + 1, 0.0);
+  offsets_.assign(n_ + 1, 0.0);
+  for (int k = 0; k < n_; ++k)
+    offsets_[k + 1] = offsets_[k] + grid_.steps[k];
+  x_.assign(n_ + 1, Eigen::VectorXd::Zero(nx_));
+  u_.assign(n_, Eigen::VectorXd::Zero(nu_));
+  l_ = u_;
+  k_.assign(n_, Eigen::MatrixXd::Zero(nu_, nx_));
+  a_.assign(n_, Eigen::MatrixXd::Zero(nx_, nx_));
+  b_.assign(n_, Eigen::MatrixXd::Zero(nx_, nu_));
+  q_.assign(n_, ocp::QuadraticApproximation(nx_, nu_));
+  qf_.resize(nx_, nu_);
+}
+
+void OcpSolver::reset() {
+  has_solution_ = false;
+  mu_ = settings_.initial_regularization;
+}
+
+void OcpSolver::setTimes(double t0) {
+  for (int k = 0; k <= n_; ++k)
+    t_[k] = t0 + offsets_[k];
+}
+
+void OcpSolver::shiftTo(double t0) {
+  // New node times are never earlier than the old ones (t0 moved forward), so the nodes can be
+  // re-interpolated in place in increasing order.
+  int j = 0;
+  for (int k = 0; k <= n_; ++k) {
+    const double tk = t0 + offsets_[k];
+    while (j < n_ && t_[j + 1] <= tk)
+      ++j;
+    if (j >= n_) {
+      x_[k] = x_[n_];
+      if (k < n_) {
+        u_[k] = u_[n_ - 1];
+        k_[k] = k_[n_ - 1];
+      }
+      continue;
+    }
+    const double w = (tk - t_[j]) / (t_[j + 1] - t_[j]);
+    x_[k] = (1.0 - w) * x_[j] + w * x_[j + 1];
+    if (k < n_) {
+      const int jn = std::min(j + 1, n_ - 1);
+      u_[k] = (1.0 - w) * u_[j] + w * u_[jn];
+      k_[k] = (1.0 - w) * k_[j] + w * k_[jn];
+    }
+  }
+  setTimes(t0);
+}
+
+void OcpSolver::guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref) {
+  setTimes(t0);
+  for (int k = 0; k <= n_; ++k)
+    x_[k] = x0;
+  for (int k = 0; k < n_; ++k) {
+    ref.input(t_[k], u_[k]);
+    k_[k].setZero();
+  }
+}
+
+bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next) {
+  for (auto& w : workers_)
+    w->ok = true;
+  auto body = [&](int worker, int begin, int end) {
+    Worker& w = *workers_[worker];
+    for (int k = begin; k < end; ++k) {
+      const bool good = linearizeInterval(
+          *problem_.dynamics, *w.data.dynamics, settings_.linearization, t_[k], x_[k], u_[k],
+          grid_.steps[k], substeps_[k], w.interval, x_next ? &(*x_next)[k] : nullptr, a_[k], b_[k]);
+      ocp::runningQuadratic(problem_, w.data, ref, t_[k], x_[k], u_[k], grid_.steps[k], q_[k]);
+      if (!good || !std::isfinite(q_[k].value) || !q_[k].dx.allFinite() || !q_[k].du.allFinite() ||
+          !q_[k].dxx.allFinite() || !q_[k].duu.allFinite())
+        w.ok = false;
+    }
+  };
+  pool_.parallelFor(n_, body, weights_.data());
+  ocp::terminalQuadratic(problem_, workers_[0]->data, ref, t_[n_], x_[n_], qf_);
+  bool all = std::isfinite(qf_.value) && qf_.dx.allFinite() && qf_.dxx.allFinite();
+  for (const auto& w : workers_)
+    all = all && w->ok;
+  return all;
+}
+
+RiccatiOutcome OcpSolver::backward(const std::vector<Eigen::VectorXd>* defects, double& expected) {
+  const Regularization reg{settings_.min_regularization, settings_.max_regularization,
+                           settings_.regularization_factor};
+  return riccati_.backward(a_, b_, q_, qf_, defects, reg, mu_, l_, k_, expected);
+}
+
+std::unique_ptr<OcpSolver> makeOcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
+                                         const SolverSettings& settings) {
+  if (settings.algorithm == Algorithm::kSqp)
+    return std::make_unique<SqpSolver>(problem, std::move(grid), settings);
+  return std::make_unique<SlqSolver>(problem, std::move(grid), settings);
+}
+
+}  // namespace aimpc::solver

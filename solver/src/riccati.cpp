@@ -1,0 +1,97 @@
+#include "aimpc/solver/riccati.h"
+
+#include <algorithm>
+
+namespace aimpc::solver {
+
+RiccatiRecursion::RiccatiRecursion(int nx, int nu)
+    : s_(Eigen::MatrixXd::Zero(nx, nx)),
+      sa_(Eigen::MatrixXd::Zero(nx, nx)),
+      sb_(Eigen::MatrixXd::Zero(nx, nu)),
+      qxx_(Eigen::MatrixXd::Zero(nx, nx)),
+      quu_(Eigen::MatrixXd::Zero(nu, nu)),
+      qux_(Eigen::MatrixXd::Zero(nu, nx)),
+      sv_(Eigen::VectorXd::Zero(nx)),
+      qx_(Eigen::VectorXd::Zero(nx)),
+      qu_(Eigen::VectorXd::Zero(nu)),
+      quu_llt_(nu) {}
+
+bool RiccatiRecursion::pass(const std::vector<Eigen::MatrixXd>& a,
+                            const std::vector<Eigen::MatrixXd>& b,
+                            const std::vector<ocp::QuadraticApproximation>& q,
+                            const ocp::QuadraticApproximation& qf,
+                            const std::vector<Eigen::VectorXd>* defects, double mu,
+                            std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
+                            double& expected, bool& non_finite) {
+  s_ = qf.dxx;
+  sv_ = qf.dx;
+  expected = 0.0;
+  non_finite = false;
+  for (int i = static_cast<int>(a.size()) - 1; i >= 0; --i) {
+    if (defects) sv_.noalias() += s_ * (*defects)[i];  // s' = s + S c
+    sa_.noalias() = s_ * a[i];
+    sb_.noalias() = s_ * b[i];
+    qx_ = q[i].dx;
+    qx_.noalias() += a[i].transpose() * sv_;
+    qu_ = q[i].du;
+    qu_.noalias() += b[i].transpose() * sv_;
+    qxx_ = q[i].dxx;
+    qxx_.noalias() += a[i].transpose() * sa_;
+    quu_ = q[i].duu;
+    quu_.noalias() += b[i].transpose() * sb_;
+    qux_ = q[i].dux;
+    qux_.noalias() += b[i].transpose() * sa_;
+    quu_.diagonal().array() += mu;
+    quu_llt_.compute(quu_);
+    if (quu_llt_.info() != Eigen::Success) return false;
+    l[i] = -qu_;
+    quu_llt_.solveInPlace(l[i]);
+    k[i] = -qux_;
+    quu_llt_.solveInPlace(k[i]);
+    expected += l[i].dot(qu_);
+    sv_ = qx_;
+    sv_.noalias() += k[i].transpose() * qu_;
+    s_ = qxx_;
+    s_.noalias() += qux_.transpose() * k[i];
+    s_ = 0.5 * (s_ + s_.transpose()).eval();
+    if (!sv_.allFinite() || !s_.allFinite()) {
+      non_finite = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+RiccatiOutcome RiccatiRecursion::backward(
+    const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
+    const std::vector<ocp::QuadraticApproximation>& q, const ocp::QuadraticApproximation& qf,
+    const std::vector<Eigen::VectorXd>* defects, const Regularization& reg, double& mu,
+    std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k, double& expected) {
+  for (;;) {
+    bool non_finite = false;
+    if (pass(a, b, q, qf, defects, mu, l, k, expected, non_finite)) {
+      mu = std::max(reg.min, mu / reg.factor);
+      return RiccatiOutcome::kOk;
+    }
+    if (non_finite) return RiccatiOutcome::kNonFinite;
+    mu = std::max(mu * reg.factor, 1e-9);
+    if (mu > reg.max) return RiccatiOutcome::kRegularizationLimit;
+  }
+}
+
+void RiccatiRecursion::forward(const std::vector<Eigen::MatrixXd>& a,
+                               const std::vector<Eigen::MatrixXd>& b,
+                               const std::vector<Eigen::VectorXd>* defects,
+                               const std::vector<Eigen::VectorXd>& l,
+                               const std::vector<Eigen::MatrixXd>& k,
+                               std::vector<Eigen::VectorXd>& dx, std::vector<Eigen::VectorXd>& du) {
+  for (size_t i = 0; i < a.size(); ++i) {
+    du[i] = l[i];
+    du[i].noalias() += k[i] * dx[i];
+    dx[i + 1].noalias() = a[i] * dx[i];
+    dx[i + 1].noalias() += b[i] * du[i];
+    if (defects) dx[i + 1] += (*defects)[i];
+  }
+}
+
+}  // namespace aimpc::solver

@@ -1,0 +1,173 @@
+#include "aimpc/solver/sqp_solver.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace aimpc::solver {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double microseconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+
+}  // namespace
+
+SqpSolver::SqpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
+                     SolverSettings settings)
+    : OcpSolver(problem, std::move(grid), settings),
+      f_(u_.size(), Eigen::VectorXd::Zero(nx_)),
+      c_(f_),
+      dx_(x_),
+      du_(u_),
+      xt_(x_),
+      ut_(u_),
+      ft_(f_),
+      node_cost_(n_, 0.0),
+      node_defect_(n_, 0.0) {
+  for (int s : substeps_)
+    eval_weights_.push_back(s);
+}
+
+bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
+                              double& cost, double& defect) {
+  for (auto& w : workers_)
+    w->ok = true;
+  for (int k = 0; k <= n_; ++k)
+    xt_[k] = x_[k] + alpha * dx_[k];
+  for (int k = 0; k < n_; ++k)
+    ut_[k] = u_[k] + alpha * du_[k];
+  auto body = [&](int worker, int begin, int end) {
+    Worker& w = *workers_[worker];
+    for (int k = begin; k < end; ++k) {
+      node_cost_[k] =
+          grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
+      if (!rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k], grid_.steps[k],
+                        substeps_[k], w.interval.rk4, ft_[k])) {
+        w.ok = false;
+        continue;
+      }
+      node_defect_[k] = (ft_[k] - xt_[k + 1]).squaredNorm();
+    }
+  };
+  pool_.parallelFor(n_, body, eval_weights_.data());
+  for (const auto& w : workers_)
+    if (!w->ok) return false;
+  cost = ocp::terminalCost(problem_, workers_[0]->data, ref, t_[n_], xt_[n_]);
+  double sq = (x0 - xt_[0]).squaredNorm();
+  for (int k = 0; k < n_; ++k) {
+    cost += node_cost_[k];
+    sq += node_defect_[k];
+  }
+  defect = std::sqrt(sq);
+  return std::isfinite(cost) && std::isfinite(defect);
+}
+
+SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref,
+                              int iterations) {
+  SolverResult result;
+  if (!std::isfinite(t0) || x0.size() != nx_ || !x0.allFinite()) {
+    result.status = SolverStatus::kNonFinite;
+    return result;
+  }
+  if (!has_solution_) {
+    guess(t0, x0, ref);
+    mu_ = settings_.initial_regularization;
+    has_solution_ = true;
+  } else if (t0 > t_[0]) {
+    shiftTo(t0);
+  } else if (t0 < t_[0]) {
+    has_solution_ = false;
+    return solve(t0, x0, ref, iterations);
+  }
+  result.status = SolverStatus::kIterationLimit;
+  for (int it = 0; it < iterations; ++it) {
+    result.iterations = it + 1;
+    // 1. Interval models, defects and cost at the current nodes.
+    auto t_start = Clock::now();
+    const bool lin_ok = linearize(ref, &f_);
+    double cost = qf_.value, sq = (x0 - x_[0]).squaredNorm();
+    for (int k = 0; k < n_; ++k) {
+      c_[k] = f_[k] - x_[k + 1];
+      cost += q_[k].value;
+      sq += c_[k].squaredNorm();
+    }
+    const double defect = std::sqrt(sq);
+    auto t_end = Clock::now();
+    result.timings.linearization += microseconds(t_start, t_end);
+    if (!lin_ok || !std::isfinite(cost) || !std::isfinite(defect)) {
+      result.status = SolverStatus::kNonFinite;
+      return result;
+    }
+    if (it == 0) {
+      result.cost = cost;
+      result.defect_norm = defect;
+    }
+    // 2.-3. QP step and filter line search; when no trial is accepted, raise the regularization
+    // (shorter, more gradient-like steps) and retry.
+    double accepted = 0.0, new_cost = cost, new_defect = defect;
+    for (int attempt = 0; attempt < 8 && accepted == 0.0; ++attempt) {
+      t_start = Clock::now();
+      double expected = 0.0;
+      const RiccatiOutcome back = backward(&c_, expected);
+      double slope = 0.0;  // dJ along the step
+      if (back == RiccatiOutcome::kOk) {
+        dx_[0] = x0 - x_[0];
+        RiccatiRecursion::forward(a_, b_, &c_, l_, k_, dx_, du_);
+        for (int k = 0; k < n_; ++k)
+          slope += q_[k].dx.dot(dx_[k]) + q_[k].du.dot(du_[k]);
+        slope += qf_.dx.dot(dx_[n_]);
+      }
+      t_end = Clock::now();
+      result.timings.backward_pass += microseconds(t_start, t_end);
+      if (back != RiccatiOutcome::kOk || !std::isfinite(slope)) {
+        result.status = back == RiccatiOutcome::kRegularizationLimit
+                            ? SolverStatus::kRegularizationLimit
+                            : SolverStatus::kNonFinite;
+        mu_ = settings_.initial_regularization;
+        return result;
+      }
+      t_start = Clock::now();
+      for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
+           alpha *= settings_.step_factor) {
+        double c = 0.0, theta = 0.0;
+        if (!evaluateTrial(x0, ref, alpha, c, theta) || theta > kMaxDefect) continue;
+        const bool ok =
+            theta < kMinDefect && defect < kMinDefect && slope < 0.0
+                ? c <= cost + settings_.armijo * alpha * slope
+                : c < cost - kFilterMargin * defect || theta < (1.0 - kFilterMargin) * defect;
+        if (ok) {
+          accepted = alpha;
+          new_cost = c;
+          new_defect = theta;
+          break;
+        }
+      }
+      t_end = Clock::now();
+      result.timings.line_search += microseconds(t_start, t_end);
+      if (accepted == 0.0) {
+        mu_ = std::max(mu_, 1e-6) * 100.0;
+        if (mu_ > settings_.max_regularization) break;
+      }
+    }
+    if (accepted == 0.0) {
+      result.status = SolverStatus::kNoDescent;
+      result.step = 0.0;
+      mu_ = settings_.initial_regularization;
+      return result;
+    }
+    std::swap(x_, xt_);
+    std::swap(u_, ut_);
+    result.step = accepted;
+    result.cost = new_cost;
+    result.defect_norm = new_defect;
+    const double change = std::abs(cost - new_cost) / std::max(std::abs(cost), 1e-12);
+    if (change < settings_.relative_cost_tolerance && new_defect < kMinDefect) {
+      result.status = SolverStatus::kConverged;
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace aimpc::solver

@@ -1,0 +1,90 @@
+// WorkerPool: every item runs exactly once per run, on both the spinning and the sleeping path;
+// weighted chunks carry equal shares of the work; bad thread counts are refused.
+#include "aimpc/solver/worker_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <numeric>
+
+namespace aimpc::solver {
+namespace {
+
+struct Counts {
+  std::vector<std::atomic<int>> hits;
+  std::atomic<int> wrong_worker{0};
+  explicit Counts(int n) : hits(n) {}
+};
+
+void countItems(WorkerPool& pool, Counts& c, int n, const double* weights) {
+  auto body = [&](int worker, int begin, int end) {
+    if (begin != pool.bounds()[worker] || end != pool.bounds()[worker + 1]) ++c.wrong_worker;
+    for (int i = begin; i < end; ++i)
+      ++c.hits[i];
+  };
+  pool.parallelFor(n, body, weights);
+}
+
+TEST(WorkerPool, RunsEveryItemOnceWhetherTheWorkersSpinOrSleep) {
+  for (const auto spin : {std::chrono::microseconds(0), std::chrono::microseconds(100000)}) {
+    for (int threads : {1, 2, 3}) {
+      WorkerPool pool(threads, spin);
+      const int n = 41, runs = 300;
+      Counts c(n);
+      for (int r = 0; r < runs; ++r)
+        countItems(pool, c, n, nullptr);
+      for (int i = 0; i < n; ++i)
+        EXPECT_EQ(c.hits[i].load(), runs) << "item " << i << ", " << threads << " threads";
+      EXPECT_EQ(c.wrong_worker.load(), 0);
+    }
+  }
+}
+
+// The geometric grid's tail intervals take 4 RK4 substeps and the front ones 1: equal counts
+// would give one worker most of the work.
+TEST(WorkerPool, WeightedChunksCarryEqualShares) {
+  std::vector<double> weights(40, 1.0);
+  for (int i = 24; i < 40; ++i)
+    weights[i] = 4.0;
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);  // 88
+  WorkerPool pool(2);
+  Counts c(40);
+  countItems(pool, c, 40, weights.data());
+  for (int i = 0; i < 40; ++i)
+    EXPECT_EQ(c.hits[i].load(), 1);
+  const int split = pool.bounds()[1];
+  const double first = std::accumulate(weights.begin(), weights.begin() + split, 0.0);
+  EXPECT_EQ(split, 29);  // 24 + 5 * 4 = 44 = total / 2
+  EXPECT_DOUBLE_EQ(first, total / 2);
+
+  WorkerPool three(3);
+  Counts c3(40);
+  countItems(three, c3, 40, weights.data());
+  for (int w = 0; w < 3; ++w) {
+    const double share = std::accumulate(weights.begin() + three.bounds()[w],
+                                         weights.begin() + three.bounds()[w + 1], 0.0);
+    EXPECT_NEAR(share, total / 3, 4.0) << "worker " << w;  // within the largest item
+  }
+  // An all-zero tail: the boundaries stay ordered and cover [0, n).
+  std::vector<double> front(10, 0.0);
+  front[0] = 1.0;
+  Counts cz(10);
+  countItems(pool, cz, 10, front.data());
+  for (int i = 0; i < 10; ++i)
+    EXPECT_EQ(cz.hits[i].load(), 1);
+}
+
+TEST(WorkerPool, RefusesThreadCountsOutsideOneTo64) {
+  for (int bad : {0, -1, 65}) {
+    try {
+      WorkerPool pool(bad);
+      FAIL() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "WorkerPool: threads must be in [1, 64], got " + std::to_string(bad));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aimpc::solver
