@@ -12,9 +12,18 @@ grid:
                              # [1e-4, 1]; a stiff identified environment (MIAC's 60-100 N s/m on
                              # the light end effector) needs substeps: RK4 is stable for
                              # |l| h < 2.785
-iterations_per_update: 1     # SLQ iterations per MPC update, in [1, 1000] (the paper: 1)
+  adaptive_substeps: true    # SQP only: the substeps of each interval from the stiffness of its
+                             # last interval model (the fastest mode |l| <= |A^8|^(1/8) of df/dx:
+                             # ceil(h |l| / 2)), at most those of max_integration_step; optional
+                             # key, default false
+iterations_per_update: 1     # solver iterations per MPC update, in [1, 1000] (the paper: 1)
 solver:
-  threads: 1                 # worker threads for the per-node linearization, in [1, 64] (1 = none)
+  algorithm: sqp             # slq (the paper's single-shooting SLQ: a sequential rollout of the
+                             # policy) or sqp (multiple-shooting Gauss-Newton SQP: every interval
+                             # from its own node, in parallel; solver/sqp_solver.h); optional key,
+                             # default slq
+  threads: 1                 # worker threads for the interval models (and the SQP's line-search
+                             # evaluations), in [1, 64] (1 = none)
   linearization: exact_rk4   # LQ model of an interval: exact_rk4 (the Jacobians of the composite
                              # RK4 step, 4 dynamics derivatives per substep) or node_exponential
                              # (on the substepped tail intervals one linearization at the

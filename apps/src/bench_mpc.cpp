@@ -119,7 +119,7 @@ std::string statsJson(const RunStats& s) {
 // synchronous, as `aimpc run` builds it (environment model with the identified terms, the
 // end-effector cost, the guide); the update wall times from its timing rows.
 std::string doorStatsJson(const BenchMpcOptions& o, solver::Algorithm algorithm, int threads,
-                          std::string& config_path, int& updates) {
+                          int& updates) {
   RunCommandOptions command;
   command.scenario = "door_light";
   command.controller = "miac";
@@ -129,13 +129,14 @@ std::string doorStatsJson(const BenchMpcOptions& o, solver::Algorithm algorithm,
   prepareRun(command, run, effective);
   run.mpc.solver.threads = threads;
   run.mpc.solver.algorithm = algorithm;
+  run.mpc.solver.adaptive_substeps =
+      run.mpc.solver.adaptive_substeps && algorithm == solver::Algorithm::kSqp;
   if (o.updates > 0)  // stop after that many updates instead of at the end of the task
     run.scenario.duration = o.updates * run.scenario.mpc_period - run.scenario.settle_time;
   if (run.scenario.duration <= 0.0)
     throw std::invalid_argument(fmt::format(
         "bench mpc --problem door: --updates {} ends before the task starts (settle {} s)",
         o.updates, run.scenario.settle_time));
-  config_path = o.config.empty() ? config::configDirectory() + "/mpc.yaml" : o.config;
   std::ostringstream log, timing;
   const sim::RunSummary r = sim::runEpisode(run, log, timing);
   std::istringstream rows(timing.str());
@@ -199,13 +200,21 @@ std::string solversJson(const BenchMpcOptions& o, Stats&& stats) {
 
 }  // namespace
 
-std::string benchMpc(const BenchMpcOptions& o) {
+std::string benchMpc(const BenchMpcOptions& options) {
+  const std::string config_path =
+      options.config.empty() ? config::configDirectory() + "/mpc.yaml" : options.config;
+  const mpc::MpcSettings settings =
+      config::readMpcSettings(config::loadYamlFile(config_path).root());
+  BenchMpcOptions o = options;
+  if (o.solvers.empty()) {  // the configured solver first
+    const bool sqp = settings.solver.algorithm == solver::Algorithm::kSqp;
+    o.solvers =
+        sqp ? std::vector<std::string>{"sqp", "slq"} : std::vector<std::string>{"slq", "sqp"};
+  }
   if (o.problem == "door") {
-    std::string config_path;
     int updates = 0;
-    const std::string tail = solversJson(o, [&](solver::Algorithm a, int threads) {
-      return doorStatsJson(o, a, threads, config_path, updates);
-    });
+    const std::string tail = solversJson(
+        o, [&](solver::Algorithm a, int threads) { return doorStatsJson(o, a, threads, updates); });
     return fmt::format(
         "{{\"benchmark\": \"mpc\", \"problem\": \"door\", \"scenario\": \"door_light\", "
         "\"controller\": \"miac\", \"mpc_period_s\": 0.005, \"updates\": {}, \"config\": "
@@ -226,10 +235,6 @@ std::string benchMpc(const BenchMpcOptions& o) {
       m.get(),
       sim::RobotModelOptions{o.problem == "ballbot-base" ? std::vector<std::string>{}
                                                          : std::vector<std::string>{"grasp"}});
-  const std::string config_path =
-      o.config.empty() ? config::configDirectory() + "/mpc.yaml" : o.config;
-  const mpc::MpcSettings settings =
-      config::readMpcSettings(config::loadYamlFile(config_path).root());
   const solver::TimeGrid& grid = settings.grid;
   BenchMpcOptions circle = o;
   if (circle.updates <= 0) circle.updates = 600;
@@ -237,6 +242,7 @@ std::string benchMpc(const BenchMpcOptions& o) {
     mpc::MpcSettings s = settings;
     s.solver.algorithm = a;
     s.solver.threads = threads;
+    s.solver.adaptive_substeps = s.solver.adaptive_substeps && a == solver::Algorithm::kSqp;
     return statsJson(run(robot, circle, s));
   });
   return fmt::format(

@@ -11,9 +11,10 @@
 // `overruns` the updates longer than the 5 ms period (no split); `updates` > 0 ends the run
 // after that many (settling included).
 // Per-update wall time p50/p99/max and the split (rollout, linearization, backward pass, line
-// search) for every solver of --solvers (default slq, sqp: solver.algorithm of the config
-// replaced) and every worker-thread count of --threads (default 1, 2), printed as one JSON
-// object: the first solver's figures under the top-level keys `one_thread`, `two_threads`
+// search) for every solver of --solvers (default: the configured solver.algorithm, then the
+// other; grid.adaptive_substeps applies to the SQP only) and every worker-thread count of --threads
+// (default 1, 2), printed as one JSON object: the first solver's figures under the top-level keys
+// `one_thread`, `two_threads`
 // (`threads_<n>` for other counts) with its name in `solver`, every solver's under
 // `solvers.<name>`.
 #pragma once
@@ -27,8 +28,9 @@ struct BenchMpcOptions {
   std::string problem = "ballbot-manipulator";  // or "ballbot-environment", "ballbot-base", "door"
   int updates = 0;                              // 0 = 600 (door: the whole scenario, 2200 updates)
   std::string config;  // MPC settings YAML; empty = config/mpc.yaml (threads set to 1 and 2)
-  std::vector<std::string> solvers = {"slq", "sqp"};  // solver.algorithm values
-  std::vector<int> threads = {1, 2};                  // solver.threads values
+  std::vector<std::string> solvers;   // solver.algorithm values; empty = the configured one, then
+                                      // the other
+  std::vector<int> threads = {1, 2};  // solver.threads values
 };
 
 std::string benchMpc(const BenchMpcOptions& options);

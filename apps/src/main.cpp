@@ -115,7 +115,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   bench_mpc
       ->add_option("--solvers", mpc.solvers,
-                   "solvers to time, the first one in the top-level keys (default slq,sqp)")
+                   "solvers to time, the first one in the top-level keys (default: the configured "
+                   "one, then the other)")
       ->delimiter(',')
       ->check(CLI::IsMember({"slq", "sqp"}));
   bench_mpc->add_option("--threads", mpc.threads, "worker thread counts to time (default 1,2)")

@@ -48,12 +48,17 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
     grid.reject("max_integration_step", "must be 0 (one RK4 step per interval) or in [" +
                                             text(kMinStep) + ", 1], got " + text(max_step));
   s.solver.max_integration_step = max_step;
+  s.solver.adaptive_substeps = grid.booleanOr("adaptive_substeps", false);
   s.iterations_per_update = node.integer("iterations_per_update", 1, 1000);
   const YamlNode solver = node.child("solver");
   s.solver.algorithm = solver.choiceOr("algorithm", "slq", {"slq", "sqp"}) == "sqp"
                            ? solver::Algorithm::kSqp
                            : solver::Algorithm::kSlq;
   s.solver.threads = solver.integer("threads", 1, 64);
+  if (s.solver.adaptive_substeps && s.solver.algorithm != solver::Algorithm::kSqp)
+    grid.reject("adaptive_substeps",
+                "needs solver.algorithm: sqp (SLQ's rollouts are closed loop: their stiffness "
+                "includes the feedback gains)");
   s.solver.linearization = solver.choiceOr("linearization", "exact_rk4",
                                            {"exact_rk4", "node_exponential"}) == "node_exponential"
                                ? solver::Linearization::kNodeExponential

@@ -54,11 +54,16 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
     throw std::invalid_argument("solver: step_factor must be in (0, 1)");
   if (!(settings_.max_integration_step >= 0.0) || !std::isfinite(settings_.max_integration_step))
     throw std::invalid_argument("solver: max_integration_step must be finite and >= 0");
+  if (settings_.adaptive_substeps && settings_.algorithm != Algorithm::kSqp)
+    throw std::invalid_argument(
+        "solver: adaptive_substeps needs the SQP (SLQ's rollouts are closed loop: their "
+        "stiffness includes the feedback gains)");
   for (double h : grid_.steps)
-    substeps_.push_back(rk4Substeps(h, settings_.max_integration_step));
-  for (int s : substeps_)  // dynamics derivative evaluations of the interval model
-    weights_.push_back(settings_.linearization == Linearization::kExactRk4 || s == 1 ? 4.0 * s
-                                                                                     : 1.5 + s);
+    max_substeps_.push_back(rk4Substeps(h, settings_.max_integration_step));
+  substeps_ = max_substeps_;
+  weights_.assign(n_, 0.0);
+  stiffness_.assign(n_, 0.0);
+  adaptSubsteps(false);
   for (int w = 0; w < pool_.threads(); ++w)
     workers_.push_back(std::make_unique<Worker>(problem));
   t_.assign(n_ + 1, 0.0);
@@ -78,6 +83,20 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
 void OcpSolver::reset() {
   has_solution_ = false;
   mu_ = settings_.initial_regularization;
+  adaptSubsteps(false);
+}
+
+void OcpSolver::adaptSubsteps(bool from_stiffness) {
+  for (int k = 0; k < n_; ++k) {
+    int n = max_substeps_[k];
+    if (from_stiffness) {
+      const double wanted = std::ceil(grid_.steps[k] * stiffness_[k] / 2.0);
+      n = std::isfinite(wanted) ? std::clamp(static_cast<int>(std::min(wanted, 1e6)), 1, n) : n;
+    }
+    substeps_[k] = n;
+    // dynamics derivative evaluations of the interval model
+    weights_[k] = settings_.linearization == Linearization::kExactRk4 || n == 1 ? 4.0 * n : 1.5 + n;
+  }
 }
 
 void OcpSolver::setTimes(double t0) {
@@ -130,7 +149,8 @@ bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd
     for (int k = begin; k < end; ++k) {
       const bool good = linearizeInterval(
           *problem_.dynamics, *w.data.dynamics, settings_.linearization, t_[k], x_[k], u_[k],
-          grid_.steps[k], substeps_[k], w.interval, x_next ? &(*x_next)[k] : nullptr, a_[k], b_[k]);
+          grid_.steps[k], substeps_[k], w.interval, x_next ? &(*x_next)[k] : nullptr, a_[k], b_[k],
+          settings_.adaptive_substeps ? &stiffness_[k] : nullptr);
       ocp::runningQuadratic(problem_, w.data, ref, t_[k], x_[k], u_[k], grid_.steps[k], q_[k]);
       if (!good || !std::isfinite(q_[k].value) || !q_[k].dx.allFinite() || !q_[k].du.allFinite() ||
           !q_[k].dxx.allFinite() || !q_[k].duu.allFinite())

@@ -24,10 +24,8 @@ SqpSolver::SqpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
       ut_(u_),
       ft_(f_),
       node_cost_(n_, 0.0),
-      node_defect_(n_, 0.0) {
-  for (int s : substeps_)
-    eval_weights_.push_back(s);
-}
+      node_defect_(n_, 0.0),
+      eval_weights_(n_, 0.0) {}
 
 bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
                               double& cost, double& defect) {
@@ -70,9 +68,11 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     result.status = SolverStatus::kNonFinite;
     return result;
   }
+  const bool warm = has_solution_;
   if (!has_solution_) {
     guess(t0, x0, ref);
     mu_ = settings_.initial_regularization;
+    adaptSubsteps(false);
     has_solution_ = true;
   } else if (t0 > t_[0]) {
     shiftTo(t0);
@@ -83,8 +83,12 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   result.status = SolverStatus::kIterationLimit;
   for (int it = 0; it < iterations; ++it) {
     result.iterations = it + 1;
-    // 1. Interval models, defects and cost at the current nodes.
+    // 1. Interval models, defects and cost at the current nodes (the substeps from the last
+    // iteration's stiffness, when adaptive).
     auto t_start = Clock::now();
+    if (settings_.adaptive_substeps && (it > 0 || warm)) adaptSubsteps(true);
+    for (int k = 0; k < n_; ++k)
+      eval_weights_[k] = substeps_[k];
     const bool lin_ok = linearize(ref, &f_);
     double cost = qf_.value, sq = (x0 - x_[0]).squaredNorm();
     for (int k = 0; k < n_; ++k) {

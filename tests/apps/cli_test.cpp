@@ -313,11 +313,25 @@ TEST(Cli, BenchMpcWithTheEnvironmentModelPrintsItsJson) {
   EXPECT_NE(r.output.find("\"benchmark\": \"mpc\", \"problem\": \"ballbot-environment\""),
             std::string::npos)
       << r.output;
-  size_t zero_failures = 0;  // one and two threads
-  for (size_t at = r.output.find("\"failures\": 0,"); at != std::string::npos;
-       at = r.output.find("\"failures\": 0,", at + 1))
-    ++zero_failures;
-  EXPECT_EQ(zero_failures, 2u) << r.output;
+  // Both solvers with one and two threads, the configured one (SQP) also at the top level.
+  const nlohmann::json j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j.at("solver"), "sqp");
+  EXPECT_EQ(j.at("one_thread"), j.at("solvers").at("sqp").at("one_thread"));
+  for (const char* solver : {"sqp", "slq"})
+    for (const char* threads : {"one_thread", "two_threads"}) {
+      const nlohmann::json& s = j.at("solvers").at(solver).at(threads);
+      EXPECT_EQ(s.at("failures"), 0) << solver << " " << threads;
+      EXPECT_GT(s.at("update_us").at("p50").get<double>(), 0.0);
+      EXPECT_LT(s.at("max_tilt_deg").get<double>(), 5.0) << solver << " " << threads;
+    }
+  const Result one =
+      aimpc("bench mpc --problem ballbot-base --updates 10 --solvers slq --threads 1");
+  ASSERT_EQ(one.code, 0) << one.output;
+  const nlohmann::json k = nlohmann::json::parse(one.output);
+  EXPECT_EQ(k.at("solver"), "slq");
+  EXPECT_TRUE(k.contains("one_thread"));
+  EXPECT_FALSE(k.contains("two_threads"));
+  EXPECT_EQ(k.at("solvers").size(), 1u);
   const Result bad = aimpc("bench mpc --problem ballbot-door --updates 20");
   EXPECT_NE(bad.code, 0);
   EXPECT_NE(bad.output.find("--problem"), std::string::npos) << bad.output;
@@ -486,13 +500,14 @@ TEST(Cli, RunSetOverridesAScenarioKeyAndRejectsBadOnes) {
 // `bench mpc --problem door` times the door task's own problem in closed loop: one JSON object
 // with both thread counts, every update timed, the task still standing.
 TEST(Cli, BenchMpcDoorTimesTheDoorTasksProblem) {
-  const Result r = aimpc("bench mpc --problem door --updates 700");
+  const Result r = aimpc("bench mpc --problem door --updates 700 --solvers sqp");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("\"problem\": \"door\""), std::string::npos) << r.output;
   EXPECT_EQ(jsonNumber(r.output, "updates"), 700.0) << r.output;
   EXPECT_GT(jsonNumber(r.output, "p50"), 0.0) << r.output;
   EXPECT_NE(r.output.find("\"two_threads\": {\"update_us\""), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("\"task_succeeded\": false"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\"solver\": \"sqp\""), std::string::npos) << r.output;
 }
 
 }  // namespace

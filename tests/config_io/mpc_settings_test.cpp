@@ -69,9 +69,18 @@ TEST(MpcSettings, AlgorithmSelectsTheSolver) {
   std::string s = kValid;
   EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,
             solver::Algorithm::kSlq);
+  const std::string slq = s;
   s.replace(s.find("threads: 1"), 10, "threads: 1\n  algorithm: sqp");
   EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,
             solver::Algorithm::kSqp);
+  const std::string adaptive = "  adaptive_substeps: true\n";
+  s.insert(s.find("iterations_per_update"), adaptive);
+  EXPECT_TRUE(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.adaptive_substeps);
+  std::string with_slq = slq;
+  with_slq.insert(with_slq.find("iterations_per_update"), adaptive);
+  EXPECT_EQ(errorOf(with_slq),
+            "mpc.yaml:6: grid.adaptive_substeps: needs solver.algorithm: sqp (SLQ's rollouts are "
+            "closed loop: their stiffness includes the feedback gains)");
 }
 
 std::string with(const std::string& from, const std::string& to) {

@@ -389,3 +389,67 @@ TEST(SqpSolver, ConvergesToTheOptimumSlqFinds) {
 
 }  // namespace
 }  // namespace aimpc::solver
+
+namespace aimpc::solver {
+namespace {
+
+// Adaptive substeps: on the stiff mode of SubstepsMakeTheRolloutFollowAStiffMode (lambda = -65
+// 1/s) an interval h gets ceil(h rho / 2) substeps with rho the Gelfand bound, just above 65,
+// at most ceil(h / max_integration_step); the states still follow the closed form. On the
+// pendulum (|lambda| about 3 1/s) every interval gets one.
+TEST(SqpSolver, AdaptiveSubstepsFollowTheFastestMode) {
+  Eigen::MatrixXd a(3, 3), b(3, 1);
+  a << -65, 1, 0, 0, 0, 2, 0, -2, 0;
+  b << 1, 0, 0;
+  ocp::OptimalControlProblem p;
+  p.dynamics = std::make_shared<testing::LinearDynamics>(a, b);
+  p.running.push_back(std::make_shared<ocp::QuadraticTrackingCost>(
+      "track", Eigen::Vector3d(1e-6, 0, 0), Eigen::VectorXd::Constant(1, 1e3)));
+  ocp::Reference ref(3, 1);
+  ref.setConstant(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1));
+  const TimeGrid grid = TimeGrid::geometric(40, 1.5, 0.01);
+  SolverSettings settings;
+  settings.algorithm = Algorithm::kSqp;
+  settings.adaptive_substeps = true;
+  settings.max_integration_step = 0.005;
+  const auto solver = makeOcpSolver(p, grid, settings);
+  for (int k = 0; k < grid.intervals(); ++k)  // before the first interval model: the limit
+    EXPECT_EQ(solver->substeps()[k], rk4Substeps(grid.steps[k], 0.005));
+  const Eigen::Vector3d x0(0.0, 0.0, 1.0);
+  ASSERT_TRUE(succeeded(solver->solve(0.0, x0, ref, 3).status));
+  int fewer = 0;
+  for (int k = 0; k < grid.intervals(); ++k) {
+    const int n = solver->substeps()[k], lo = static_cast<int>(std::ceil(grid.steps[k] * 65 / 2));
+    EXPECT_GE(n, std::min(lo, rk4Substeps(grid.steps[k], 0.005))) << "interval " << k;
+    EXPECT_LE(n, std::min(lo + 1, rk4Substeps(grid.steps[k], 0.005))) << "interval " << k;
+    fewer += n < rk4Substeps(grid.steps[k], 0.005);
+  }
+  EXPECT_GT(fewer, 20);
+  const double d = 65.0 * 65.0 + 4.0, c = 2.0 / d;
+  double worst = 0.0;
+  for (int k = 0; k <= grid.intervals(); ++k) {
+    const double t = solver->times()[k];
+    worst = std::max(worst, std::abs(solver->states()[k][0] -
+                                     ((65.0 * std::sin(2 * t) - 2.0 * std::cos(2 * t)) / d +
+                                      c * std::exp(-65 * t))));
+  }
+  EXPECT_LT(worst, 1e-4);
+
+  auto pendulum = pendulumProblem(std::make_shared<testing::PendulumDynamics>());
+  ocp::Reference up(2, 1);
+  up.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  const auto swing = makeOcpSolver(pendulum, grid, settings);
+  ASSERT_TRUE(succeeded(swing->solve(0.0, Eigen::Vector2d(0.3, 0.0), up, 2).status));
+  for (int k = 0; k < grid.intervals(); ++k)
+    EXPECT_EQ(swing->substeps()[k], 1) << "interval " << k;
+  settings.algorithm = Algorithm::kSlq;
+  try {
+    makeOcpSolver(pendulum, grid, settings);
+    FAIL() << "SLQ took adaptive substeps";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("adaptive_substeps needs the SQP"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace aimpc::solver

@@ -6,6 +6,11 @@
 //                     the start node, discretized for a zero-order hold (zoh_discretization.h:
 //                     ad = e^{A h}, bd = h phi1(A h) B), stable for any stiffness; one-substep
 //                     intervals keep the exact RK4 Jacobians.
+// With `stiffness` not null it also receives rho >= the spectral radius [1/s] of the continuous
+// Jacobian df/dx at a point of the interval (the start node for kNodeExponential on substepped
+// intervals, the last RK4 stage otherwise), by Gelfand's bound rho = |A^8|_1^(1/8) (three
+// squarings; within 4 % of the largest |lambda| on the ballbot, whose Gershgorin bound is 13
+// times too large): the fastest mode that explicit RK4 must resolve (|lambda| h < 2.785).
 // Units: t, h [s]; x, u as the dynamics. No allocation (workspace for (nx, nu)).
 #pragma once
 
@@ -22,13 +27,17 @@ struct IntervalWorkspace {
   Eigen::VectorXd xdot;      // f at the start node (kNodeExponential)
   Eigen::MatrixXd a_c, b_c;  // continuous linearization at the start node
   ZohWorkspace zoh;
+  Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound
 };
+
+// |A^8|_1^(1/8) >= max |lambda_i(A)| (A square).
+double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w);
 
 // Writes ad, bd and, when x_next is not null, F(x, u) into it. Returns false when the dynamics
 // fail or a result is not finite.
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
-                       ocp::MatrixRef ad, ocp::MatrixRef bd);
+                       ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness = nullptr);
 
 }  // namespace aimpc::solver

@@ -43,6 +43,11 @@ struct SolverSettings {
   // max_integration_step) substeps (rk4.h); 0 = one step per interval.
   double max_integration_step = 0.0;
   Linearization linearization = Linearization::kExactRk4;  // interval_model.h
+  // SQP only (its intervals are integrated open loop, u held): the substeps of interval k from
+  // the stiffness of the last iteration's interval model, n_k = ceil(h_k rho_k / 2) (rho_k: the
+  // Gelfand bound of interval_model.h; RK4 is stable for |lambda| h < 2.785), kept within
+  // [1, ceil(h_k / max_integration_step)]; the first solve after a reset uses the upper limit.
+  bool adaptive_substeps = false;
 };
 
 enum class SolverStatus {
@@ -94,7 +99,7 @@ class OcpSolver {
   const std::vector<Eigen::VectorXd>& states() const { return x_; }  // N + 1
   const std::vector<Eigen::VectorXd>& inputs() const { return u_; }  // N
   const std::vector<Eigen::MatrixXd>& gains() const { return k_; }   // N, nu x nx
-  const std::vector<int>& substeps() const { return substeps_; }     // N: RK4 substeps
+  const std::vector<int>& substeps() const { return substeps_; }     // N: RK4 substeps now
   bool hasSolution() const { return has_solution_; }
   double regularization() const { return mu_; }
 
@@ -118,6 +123,8 @@ class OcpSolver {
   RiccatiOutcome backward(const std::vector<Eigen::VectorXd>* defects, double& expected);
   // Cold-start guess: x_k = x0, u_k = u_ref(t_k), K_k = 0.
   void guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref);
+  // Substeps (and the pool's weights) from stiffness_ (adaptive) or their upper limit (reset).
+  void adaptSubsteps(bool from_stiffness);
 
   const ocp::OptimalControlProblem& problem_;
   TimeGrid grid_;
@@ -125,11 +132,12 @@ class OcpSolver {
   int nx_, nu_, n_;
   WorkerPool pool_;
   std::vector<std::unique_ptr<Worker>> workers_;
-  std::vector<double> weights_;  // work of each interval (its substeps) for the pool's chunks
+  std::vector<double> weights_;  // work of each interval model (its substeps) for the pool
   bool has_solution_ = false;
   double mu_;
   std::vector<double> t_, offsets_;
-  std::vector<int> substeps_;
+  std::vector<int> substeps_, max_substeps_;
+  std::vector<double> stiffness_;  // [1/s] per interval, from linearize() when adaptive
   std::vector<Eigen::VectorXd> x_, u_, l_;
   std::vector<Eigen::MatrixXd> k_, a_, b_;
   std::vector<ocp::QuadraticApproximation> q_;
