@@ -313,10 +313,10 @@ TEST(Cli, BenchMpcWithTheEnvironmentModelPrintsItsJson) {
   EXPECT_NE(r.output.find("\"benchmark\": \"mpc\", \"problem\": \"ballbot-environment\""),
             std::string::npos)
       << r.output;
-  // Both solvers with one and two threads, the configured one (SQP) also at the top level.
+  // Both solvers with one and two threads, the configured one (SLQ) also at the top level.
   const nlohmann::json j = nlohmann::json::parse(r.output);
-  EXPECT_EQ(j.at("solver"), "sqp");
-  EXPECT_EQ(j.at("one_thread"), j.at("solvers").at("sqp").at("one_thread"));
+  EXPECT_EQ(j.at("solver"), "slq");
+  EXPECT_EQ(j.at("one_thread"), j.at("solvers").at("slq").at("one_thread"));
   for (const char* solver : {"sqp", "slq"})
     for (const char* threads : {"one_thread", "two_threads"}) {
       const nlohmann::json& s = j.at("solvers").at(solver).at(threads);
