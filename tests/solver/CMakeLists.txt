@@ -2,3 +2,4 @@ aimpc_add_test(solver_ocp_solver_test SOURCES ocp_solver_test.cpp LIBS aimpc::so
 aimpc_add_test(solver_worker_pool_test SOURCES worker_pool_test.cpp LIBS aimpc::solver)
 aimpc_add_test(solver_rk4_test SOURCES rk4_test.cpp LIBS aimpc::solver)
 aimpc_add_test(solver_zoh_discretization_test SOURCES zoh_discretization_test.cpp LIBS aimpc::solver)
+aimpc_add_test(solver_riccati_test SOURCES riccati_test.cpp LIBS aimpc::solver)
