@@ -24,13 +24,15 @@ solver:
                              # default slq
   threads: 1                 # worker threads for the interval models (and the SQP's line-search
                              # evaluations), in [1, 64] (1 = none)
-  linearization: exact_rk4   # LQ model of an interval: exact_rk4 (the Jacobians of the composite
-                             # RK4 step, 4 dynamics derivatives per substep) or node_exponential
-                             # (on the substepped tail intervals one linearization at the
-                             # interval's start, e^{A h}; the one-substep front stays exact;
-                             # 25-33 % faster updates, every bench paper target met, but two
-                             # safety edge cases differ, docs/results.md); optional key, default
-                             # exact_rk4
+  linearization: exact_rk4   # LQ model of an interval (solver/interval_model.h): exact_rk4 (the
+                             # Jacobians of the composite RK4 step, 4 dynamics derivatives per
+                             # substep), node_exponential (on the substepped tail intervals one
+                             # linearization at the interval's start, e^{A h}; the one-substep
+                             # front stays exact) or node_rk4 (on every interval one
+                             # linearization at its start and the Jacobians of RK4 on that linear
+                             # system: exact for linear dynamics, O(h^2) otherwise); the end state
+                             # is composite RK4 of the nonlinear dynamics with all three;
+                             # optional key, default exact_rk4 (docs/results.md: MPC update time)
   relative_cost_tolerance: 1.0e-3   # [-] stop when |dJ| / |J| falls below this, in (0, 1]
   line_search:               # alpha = 1, step_factor, step_factor^2, ... >= min_step: at most
                              # 30 rollouts

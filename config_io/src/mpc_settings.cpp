@@ -59,10 +59,12 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
     grid.reject("adaptive_substeps",
                 "needs solver.algorithm: sqp (SLQ's rollouts are closed loop: their stiffness "
                 "includes the feedback gains)");
-  s.solver.linearization = solver.choiceOr("linearization", "exact_rk4",
-                                           {"exact_rk4", "node_exponential"}) == "node_exponential"
+  const std::string linearization =
+      solver.choiceOr("linearization", "exact_rk4", {"exact_rk4", "node_exponential", "node_rk4"});
+  s.solver.linearization = linearization == "node_exponential"
                                ? solver::Linearization::kNodeExponential
-                               : solver::Linearization::kExactRk4;
+                           : linearization == "node_rk4" ? solver::Linearization::kNodeRk4
+                                                         : solver::Linearization::kExactRk4;
   s.solver.relative_cost_tolerance =
       solver.number("relative_cost_tolerance", Range{0.0, 1.0, false, true});
   const YamlNode ls = solver.child("line_search");

@@ -95,7 +95,9 @@ void OcpSolver::adaptSubsteps(bool from_stiffness) {
     }
     substeps_[k] = n;
     // dynamics derivative evaluations of the interval model
-    weights_[k] = settings_.linearization == Linearization::kExactRk4 || n == 1 ? 4.0 * n : 1.5 + n;
+    const bool exact = settings_.linearization == Linearization::kExactRk4 ||
+                       (settings_.linearization == Linearization::kNodeExponential && n == 1);
+    weights_[k] = exact ? 4.0 * n : 1.5 + n;
   }
 }
 

@@ -69,6 +69,10 @@ TEST(MpcSettings, AlgorithmSelectsTheSolver) {
   std::string s = kValid;
   EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,
             solver::Algorithm::kSlq);
+  std::string node = s;
+  node.replace(node.find("threads: 1"), 10, "threads: 1\n  linearization: node_rk4");
+  EXPECT_EQ(readMpcSettings(loadYamlString(node, "mpc.yaml").root()).solver.linearization,
+            solver::Linearization::kNodeRk4);
   const std::string slq = s;
   s.replace(s.find("threads: 1"), 10, "threads: 1\n  algorithm: sqp");
   EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,

@@ -143,28 +143,32 @@ TEST_P(OcpSolverContract, SwingsPendulumUpFromRest) {
 // The node-exponential LQ model on the substepped tail of a geometric grid: the pendulum
 // swing-up converges to the same cost and final state as with the exact RK4 Jacobians (the
 // rollout, and so the cost, is the same composite RK4 in both).
-TEST_P(OcpSolverContract, NodeExponentialLinearizationSwingsUpLikeTheExactOne) {
+TEST_P(OcpSolverContract, NodeLinearizationsSwingUpLikeTheExactOne) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
   ocp::Reference ref(2, 1);
   ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
   const TimeGrid grid = TimeGrid::geometric(60, 4.0, 0.02);
-  double cost[2] = {0.0, 0.0};
-  Eigen::Vector2d final[2];
-  for (int node = 0; node < 2; ++node) {
+  const Linearization methods[3] = {Linearization::kExactRk4, Linearization::kNodeExponential,
+                                    Linearization::kNodeRk4};
+  double cost[3] = {0.0, 0.0, 0.0};
+  Eigen::Vector2d final[3];
+  for (int m = 0; m < 3; ++m) {
     SolverSettings settings;
     settings.relative_cost_tolerance = 1e-7;
     settings.max_integration_step = 0.03;
-    settings.linearization = node ? Linearization::kNodeExponential : Linearization::kExactRk4;
+    settings.linearization = methods[m];
     const auto solver = make(p, grid, settings);
     const SolverResult r = solver->solve(0.0, Eigen::Vector2d(M_PI, 0.0), ref, 300);
-    ASSERT_EQ(r.status, SolverStatus::kConverged) << node << ": " << toString(r.status);
-    cost[node] = r.cost;
-    final[node] = solver->states().back();
+    ASSERT_EQ(r.status, SolverStatus::kConverged) << m << ": " << toString(r.status);
+    cost[m] = r.cost;
+    final[m] = solver->states().back();
   }
-  EXPECT_NEAR(cost[1], cost[0], 1e-3 * cost[0]);
-  EXPECT_LT((final[1] - final[0]).norm(), 0.02);
-  EXPECT_LT(std::abs(std::remainder(final[1][0], 2 * M_PI)), 0.05);
+  for (int m = 1; m < 3; ++m) {
+    EXPECT_NEAR(cost[m], cost[0], 1e-3 * cost[0]) << m;
+    EXPECT_LT((final[m] - final[0]).norm(), 0.02) << m;
+    EXPECT_LT(std::abs(std::remainder(final[m][0], 2 * M_PI)), 0.05) << m;
+  }
 }
 
 TEST_P(OcpSolverContract, BarrierKeepsTorquesInsideLimitNearClampedOptimum) {

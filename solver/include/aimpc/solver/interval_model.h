@@ -6,6 +6,14 @@
 //                     the start node, discretized for a zero-order hold (zoh_discretization.h:
 //                     ad = e^{A h}, bd = h phi1(A h) B), stable for any stiffness; one-substep
 //                     intervals keep the exact RK4 Jacobians.
+//   kNodeRk4:         on every interval one linearization (A, B) of f at the start node, and the
+//                     Jacobians of RK4 on that linear system, exact for linear dynamics:
+//                     per substep hs = h / n, X = A hs, Phi = I + X + X^2/2 + X^3/6 + X^4/24,
+//                     Gamma = hs (I + X/2 + X^2/6 + X^3/24) B (Horner: three products), over the
+//                     substeps ad = Phi^n, bd = sum_j Phi^j Gamma. One dynamics derivative per
+//                     interval instead of 4 per substep; it neglects how A and B change across
+//                     the stages (an O(h^2) error in ad, bd; the end state F stays composite
+//                     RK4 of the nonlinear dynamics). Stable where RK4 is.
 // With `stiffness` not null it also receives rho >= the spectral radius [1/s] of the continuous
 // Jacobian df/dx at a point of the interval (the start node for kNodeExponential on substepped
 // intervals, the last RK4 stage otherwise), by Gelfand's bound rho = |A^8|_1^(1/8) (three
@@ -19,7 +27,7 @@
 
 namespace aimpc::solver {
 
-enum class Linearization { kExactRk4, kNodeExponential };
+enum class Linearization { kExactRk4, kNodeExponential, kNodeRk4 };
 
 struct IntervalWorkspace {
   IntervalWorkspace(int nx, int nu);
@@ -27,7 +35,8 @@ struct IntervalWorkspace {
   Eigen::VectorXd xdot;      // f at the start node (kNodeExponential)
   Eigen::MatrixXd a_c, b_c;  // continuous linearization at the start node
   ZohWorkspace zoh;
-  Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound
+  Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound; Horner scratch (kNodeRk4)
+  Eigen::MatrixXd psi, bd_sub;
 };
 
 // |A^8|_1^(1/8) >= max |lambda_i(A)| (A square).

@@ -1,0 +1,81 @@
+// The interval models of interval_model.h against the exact Jacobians of composite RK4
+// (rk4.h): kNodeRk4 is exact for linear dynamics and second order in h on a nonlinear one, its
+// end state is RK4's; the Gelfand stiffness bound lies above the spectral radius and close to it.
+#include "aimpc/solver/interval_model.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "test_dynamics.h"
+
+namespace aimpc::solver {
+namespace {
+
+using testing::LinearDynamics;
+using testing::PendulumDynamics;
+
+struct Jacobians {
+  Eigen::MatrixXd ad, bd;
+  Eigen::VectorXd end;
+};
+
+Jacobians model(const ocp::Dynamics& f, Linearization method, const Eigen::VectorXd& x,
+                const Eigen::VectorXd& u, double h, int substeps) {
+  auto data = f.createData();
+  IntervalWorkspace w(f.nx(), f.nu());
+  Jacobians j{Eigen::MatrixXd(f.nx(), f.nx()), Eigen::MatrixXd(f.nx(), f.nu()),
+              Eigen::VectorXd(f.nx())};
+  EXPECT_TRUE(linearizeInterval(f, *data, method, 0.0, x, u, h, substeps, w, &j.end, j.ad, j.bd));
+  return j;
+}
+
+TEST(IntervalModel, NodeRk4IsExactForLinearDynamics) {
+  Eigen::MatrixXd a(3, 3), b(3, 2);
+  a << -2, 1, 0, 0.5, -1, 3, -1, 0, -4;
+  b << 1, 0, 0, 1, 0.5, -0.5;
+  const LinearDynamics f(a, b);
+  const Eigen::Vector3d x(0.3, -0.2, 0.1);
+  const Eigen::Vector2d u(0.5, -1.0);
+  for (int substeps : {1, 3}) {
+    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.2, substeps);
+    const Jacobians node = model(f, Linearization::kNodeRk4, x, u, 0.2, substeps);
+    EXPECT_LT((node.ad - exact.ad).cwiseAbs().maxCoeff(), 1e-13) << substeps;
+    EXPECT_LT((node.bd - exact.bd).cwiseAbs().maxCoeff(), 1e-13) << substeps;
+    EXPECT_EQ(node.end, exact.end) << substeps;
+  }
+}
+
+TEST(IntervalModel, NodeRk4IsSecondOrderOnANonlinearPendulum) {
+  const PendulumDynamics f;
+  const Eigen::Vector2d x(2.0, 1.5);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
+  double error[2];
+  for (int i = 0; i < 2; ++i) {
+    const double h = i == 0 ? 0.04 : 0.02;
+    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, h, 1);
+    const Jacobians node = model(f, Linearization::kNodeRk4, x, u, h, 1);
+    EXPECT_EQ(node.end, exact.end);
+    error[i] = (node.ad - exact.ad).cwiseAbs().maxCoeff();
+    EXPECT_GT(error[i], 0.0);  // the pendulum's A changes across the stages
+    EXPECT_LT(error[i], 10.0 * h * h);  // about 7 h^2 here
+  }
+  const double order = std::log2(error[0] / error[1]);
+  EXPECT_GT(order, 1.7) << error[0] << " " << error[1];
+  EXPECT_LT(order, 2.3) << error[0] << " " << error[1];
+}
+
+TEST(IntervalModel, StiffnessBoundLiesJustAboveTheSpectralRadius) {
+  IntervalWorkspace w(3, 1);
+  Eigen::MatrixXd diagonal = Eigen::Vector3d(-65.0, 2.0, -0.5).asDiagonal();
+  EXPECT_NEAR(spectralRadiusBound(diagonal, w), 65.0, 1e-9);
+  Eigen::MatrixXd a(3, 3);  // non-normal: a Jordan-like coupling
+  a << -10, 5, 0, 0, -8, 2, 1, 0, -3;
+  const double rho = a.eigenvalues().cwiseAbs().maxCoeff();
+  const double bound = spectralRadiusBound(a, w);
+  EXPECT_GE(bound, rho);
+  EXPECT_LT(bound, 1.3 * rho) << rho;
+}
+
+}  // namespace
+}  // namespace aimpc::solver
