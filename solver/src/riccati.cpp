@@ -3,58 +3,6 @@
 #include <algorithm>
 
 namespace aimpc::solver {
-namespace {
-
-// The pass of RiccatiRecursion::pass with fixed-size matrices for the problem sizes we ship
-// (Eigen unrolls and vectorizes them; the dynamic-size products of 16 x 16 matrices spend much
-// of their time in blocking overhead). The same arithmetic.
-template <int NX, int NU>
-bool fixedPass(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
-               const std::vector<ocp::QuadraticApproximation>& q,
-               const ocp::QuadraticApproximation& qf, const std::vector<Eigen::VectorXd>* defects,
-               double mu, std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
-               double& expected, bool& non_finite) {
-  using MatX = Eigen::Matrix<double, NX, NX>;
-  using MatU = Eigen::Matrix<double, NU, NU>;
-  using MatUX = Eigen::Matrix<double, NU, NX>;
-  using MatXU = Eigen::Matrix<double, NX, NU>;
-  using VecX = Eigen::Matrix<double, NX, 1>;
-  using VecU = Eigen::Matrix<double, NU, 1>;
-  MatX s = Eigen::Map<const MatX>(qf.dxx.data());
-  VecX sv = Eigen::Map<const VecX>(qf.dx.data());
-  expected = 0.0;
-  non_finite = false;
-  for (int i = static_cast<int>(a.size()) - 1; i >= 0; --i) {
-    const Eigen::Map<const MatX> ai(a[i].data());
-    const Eigen::Map<const MatXU> bi(b[i].data());
-    if (defects) sv.noalias() += s * Eigen::Map<const VecX>((*defects)[i].data());
-    const MatX sa = s * ai;
-    const MatXU sb = s * bi;
-    const VecX qx = Eigen::Map<const VecX>(q[i].dx.data()) + ai.transpose() * sv;
-    const VecU qu = Eigen::Map<const VecU>(q[i].du.data()) + bi.transpose() * sv;
-    const MatX qxx = Eigen::Map<const MatX>(q[i].dxx.data()) + ai.transpose() * sa;
-    MatU quu = Eigen::Map<const MatU>(q[i].duu.data()) + bi.transpose() * sb;
-    const MatUX qux = Eigen::Map<const MatUX>(q[i].dux.data()) + bi.transpose() * sa;
-    quu.diagonal().array() += mu;
-    const Eigen::LLT<MatU> llt(quu);
-    if (llt.info() != Eigen::Success) return false;
-    Eigen::Map<VecU> li(l[i].data());
-    Eigen::Map<MatUX> ki(k[i].data());
-    li = -llt.solve(qu);
-    ki = -llt.solve(qux);
-    expected += li.dot(qu);
-    sv = qx + ki.transpose() * qu;
-    s = qxx + qux.transpose() * ki;
-    s = 0.5 * (s + s.transpose()).eval();
-    if (!sv.allFinite() || !s.allFinite()) {
-      non_finite = true;
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
 
 RiccatiRecursion::RiccatiRecursion(int nx, int nu)
     : s_(Eigen::MatrixXd::Zero(nx, nx)),
@@ -75,13 +23,6 @@ bool RiccatiRecursion::pass(const std::vector<Eigen::MatrixXd>& a,
                             const std::vector<Eigen::VectorXd>* defects, double mu,
                             std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
                             double& expected, bool& non_finite) {
-  const auto nx = qf.dxx.rows(), nu = q.empty() ? 0 : q[0].duu.rows();
-  if (nx == 16 && nu == 6)  // the ballbot manipulator
-    return fixedPass<16, 6>(a, b, q, qf, defects, mu, l, k, expected, non_finite);
-  if (nx == 10 && nu == 3)  // the arm-less ballbot
-    return fixedPass<10, 3>(a, b, q, qf, defects, mu, l, k, expected, non_finite);
-  if (nx == 8 && nu == 4)  // the fixed-base arm4
-    return fixedPass<8, 4>(a, b, q, qf, defects, mu, l, k, expected, non_finite);
   s_ = qf.dxx;
   sv_ = qf.dx;
   expected = 0.0;

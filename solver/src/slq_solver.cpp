@@ -7,10 +7,6 @@
 namespace aimpc::solver {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double microseconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::micro>(b - a).count();
-}
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
@@ -61,10 +57,9 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     return solve(t0, x0, ref, iterations);
   }
   // 1. Rollout of the current policy from the measured state.
-  auto t_start = Clock::now();
+  auto start = std::chrono::steady_clock::now();
   double cost = rollout(x0, ref, 0.0);
-  auto t_end = Clock::now();
-  result.timings.rollout += microseconds(t_start, t_end);
+  result.timings.rollout += microsecondsSince(start);
   if (!std::isfinite(cost)) {
     result.status = SolverStatus::kNonFinite;
     return result;
@@ -75,53 +70,30 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   result.status = SolverStatus::kIterationLimit;
   for (int it = 0; it < iterations; ++it) {
     result.iterations = it + 1;
-    t_start = Clock::now();
+    start = std::chrono::steady_clock::now();
     const bool lin_ok = linearize(ref, nullptr);
-    t_end = Clock::now();
-    result.timings.linearization += microseconds(t_start, t_end);
+    result.timings.linearization += microsecondsSince(start);
     if (!lin_ok) {
       result.status = SolverStatus::kNonFinite;
       return result;
     }
     // 3.-4. Backward pass and line search; when no step of the Newton direction descends,
     // raise the Levenberg-Marquardt regularization (shorter, more gradient-like steps) and retry.
-    double accepted = 0.0, new_cost = cost;
-    for (int attempt = 0; attempt < 8 && accepted == 0.0; ++attempt) {
-      t_start = Clock::now();
-      double expected = 0.0;
-      const RiccatiOutcome back = backward(nullptr, expected);
-      t_end = Clock::now();
-      result.timings.backward_pass += microseconds(t_start, t_end);
-      if (back != RiccatiOutcome::kOk) {
-        result.status = back == RiccatiOutcome::kRegularizationLimit
-                            ? SolverStatus::kRegularizationLimit
-                            : SolverStatus::kNonFinite;
-        mu_ = settings_.initial_regularization;
-        return result;
-      }
-      t_start = Clock::now();
-      for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
-           alpha *= settings_.step_factor) {
-        const double c = rollout(x0, ref, alpha);
-        if (std::isfinite(c) && c <= cost + settings_.armijo * alpha * expected) {
-          accepted = alpha;
-          new_cost = c;
-          break;
-        }
-      }
-      t_end = Clock::now();
-      result.timings.line_search += microseconds(t_start, t_end);
-      if (accepted == 0.0) {
-        mu_ = std::max(mu_, 1e-6) * 100.0;
-        if (mu_ > settings_.max_regularization) break;
-      }
-    }
-    if (accepted == 0.0) {
-      result.status = SolverStatus::kNoDescent;
-      result.step = 0.0;
-      mu_ = settings_.initial_regularization;
-      return result;
-    }
+    double expected = 0.0, new_cost = cost;
+    const double accepted = step(
+        result, [&] { return backward(nullptr, expected); },
+        [&] {
+          for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
+               alpha *= settings_.step_factor) {
+            const double c = rollout(x0, ref, alpha);
+            if (std::isfinite(c) && c <= cost + settings_.armijo * alpha * expected) {
+              new_cost = c;
+              return alpha;
+            }
+          }
+          return 0.0;
+        });
+    if (accepted == 0.0) return result;
     std::swap(x_, xt_);
     std::swap(u_, ut_);
     result.step = accepted;

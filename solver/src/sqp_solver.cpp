@@ -4,14 +4,6 @@
 #include <cmath>
 
 namespace aimpc::solver {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double microseconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::micro>(b - a).count();
-}
-
-}  // namespace
 
 SqpSolver::SqpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
                      SolverSettings settings)
@@ -85,7 +77,7 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     result.iterations = it + 1;
     // 1. Interval models, defects and cost at the current nodes (the substeps from the last
     // iteration's stiffness, when adaptive).
-    auto t_start = Clock::now();
+    const auto start = std::chrono::steady_clock::now();
     if (settings_.adaptive_substeps && (it > 0 || warm)) adaptSubsteps(true);
     for (int k = 0; k < n_; ++k)
       eval_weights_[k] = substeps_[k];
@@ -97,8 +89,7 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
       sq += c_[k].squaredNorm();
     }
     const double defect = std::sqrt(sq);
-    auto t_end = Clock::now();
-    result.timings.linearization += microseconds(t_start, t_end);
+    result.timings.linearization += microsecondsSince(start);
     if (!lin_ok || !std::isfinite(cost) || !std::isfinite(defect)) {
       result.status = SolverStatus::kNonFinite;
       return result;
@@ -109,57 +100,38 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     }
     // 2.-3. QP step and filter line search; when no trial is accepted, raise the regularization
     // (shorter, more gradient-like steps) and retry.
-    double accepted = 0.0, new_cost = cost, new_defect = defect;
-    for (int attempt = 0; attempt < 8 && accepted == 0.0; ++attempt) {
-      t_start = Clock::now();
-      double expected = 0.0;
-      const RiccatiOutcome back = backward(&c_, expected);
-      double slope = 0.0;  // dJ along the step
-      if (back == RiccatiOutcome::kOk) {
-        dx_[0] = x0 - x_[0];
-        RiccatiRecursion::forward(a_, b_, &c_, l_, k_, dx_, du_);
-        for (int k = 0; k < n_; ++k)
-          slope += q_[k].dx.dot(dx_[k]) + q_[k].du.dot(du_[k]);
-        slope += qf_.dx.dot(dx_[n_]);
-      }
-      t_end = Clock::now();
-      result.timings.backward_pass += microseconds(t_start, t_end);
-      if (back != RiccatiOutcome::kOk || !std::isfinite(slope)) {
-        result.status = back == RiccatiOutcome::kRegularizationLimit
-                            ? SolverStatus::kRegularizationLimit
-                            : SolverStatus::kNonFinite;
-        mu_ = settings_.initial_regularization;
-        return result;
-      }
-      t_start = Clock::now();
-      for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
-           alpha *= settings_.step_factor) {
-        double c = 0.0, theta = 0.0;
-        if (!evaluateTrial(x0, ref, alpha, c, theta) || theta > kMaxDefect) continue;
-        const bool ok =
-            theta < kMinDefect && defect < kMinDefect && slope < 0.0
-                ? c <= cost + settings_.armijo * alpha * slope
-                : c < cost - kFilterMargin * defect || theta < (1.0 - kFilterMargin) * defect;
-        if (ok) {
-          accepted = alpha;
-          new_cost = c;
-          new_defect = theta;
-          break;
-        }
-      }
-      t_end = Clock::now();
-      result.timings.line_search += microseconds(t_start, t_end);
-      if (accepted == 0.0) {
-        mu_ = std::max(mu_, 1e-6) * 100.0;
-        if (mu_ > settings_.max_regularization) break;
-      }
-    }
-    if (accepted == 0.0) {
-      result.status = SolverStatus::kNoDescent;
-      result.step = 0.0;
-      mu_ = settings_.initial_regularization;
-      return result;
-    }
+    double new_cost = cost, new_defect = defect, slope = 0.0;  // slope: dJ along the step
+    const double accepted = step(
+        result,
+        [&] {
+          double expected = 0.0;
+          const RiccatiOutcome back = backward(&c_, expected);
+          if (back != RiccatiOutcome::kOk) return back;
+          dx_[0] = x0 - x_[0];
+          RiccatiRecursion::forward(a_, b_, &c_, l_, k_, dx_, du_);
+          slope = qf_.dx.dot(dx_[n_]);
+          for (int k = 0; k < n_; ++k)
+            slope += q_[k].dx.dot(dx_[k]) + q_[k].du.dot(du_[k]);
+          return std::isfinite(slope) ? RiccatiOutcome::kOk : RiccatiOutcome::kNonFinite;
+        },
+        [&] {
+          for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
+               alpha *= settings_.step_factor) {
+            double c = 0.0, theta = 0.0;
+            if (!evaluateTrial(x0, ref, alpha, c, theta) || theta > kMaxDefect) continue;
+            const bool ok =
+                theta < kMinDefect && defect < kMinDefect && slope < 0.0
+                    ? c <= cost + settings_.armijo * alpha * slope
+                    : c < cost - kFilterMargin * defect || theta < (1.0 - kFilterMargin) * defect;
+            if (ok) {
+              new_cost = c;
+              new_defect = theta;
+              return alpha;
+            }
+          }
+          return 0.0;
+        });
+    if (accepted == 0.0) return result;
     std::swap(x_, xt_);
     std::swap(u_, ut_);
     result.step = accepted;

@@ -57,7 +57,7 @@ TEST(IntervalModel, NodeRk4IsSecondOrderOnANonlinearPendulum) {
     const Jacobians node = model(f, Linearization::kNodeRk4, x, u, h, 1);
     EXPECT_EQ(node.end, exact.end);
     error[i] = (node.ad - exact.ad).cwiseAbs().maxCoeff();
-    EXPECT_GT(error[i], 0.0);  // the pendulum's A changes across the stages
+    EXPECT_GT(error[i], 0.0);           // the pendulum's A changes across the stages
     EXPECT_LT(error[i], 10.0 * h * h);  // about 7 h^2 here
   }
   const double order = std::log2(error[0] / error[1]);

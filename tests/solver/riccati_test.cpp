@@ -1,6 +1,6 @@
 // The Riccati recursion of riccati.h against the dense KKT solution of the same LQ problem with
-// defects (multiple shooting), on the sizes with fixed-size kernels (16 x 6, 10 x 3, 8 x 4) and
-// on a dynamic one (5 x 2); the Levenberg-Marquardt schedule on an indefinite Q_uu.
+// defects (multiple shooting), on the shipped problem sizes (16 x 6, 10 x 3, 8 x 4) and a small
+// one (5 x 2); the Levenberg-Marquardt schedule on an indefinite Q_uu.
 #include "aimpc/solver/riccati.h"
 
 #include <gtest/gtest.h>

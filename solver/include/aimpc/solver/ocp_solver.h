@@ -12,6 +12,8 @@
 // after construction (per-thread workspaces are built once).
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -121,6 +123,18 @@ class OcpSolver {
   bool linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next);
   // Riccati recursion with the Levenberg-Marquardt schedule of the settings (riccati.h).
   RiccatiOutcome backward(const std::vector<Eigen::VectorXd>* defects, double& expected);
+  // Steps 3-4 of an iteration, shared by the solvers: up to 8 attempts of `riccati()` (the
+  // Riccati pass and what the step needs; returns kOk or why not) then `search()` (the line
+  // search; returns the accepted alpha, 0 for none), raising mu by 100 (from at least 1e-6) after
+  // an attempt whose search found no step, until mu exceeds its maximum. Returns the accepted
+  // alpha; 0 when none was (result.status = kNoDescent) or the Riccati pass failed (status
+  // kRegularizationLimit or kNonFinite); mu is then reset. Times both into result.timings.
+  template <class Riccati, class Search>
+  double step(SolverResult& result, Riccati&& riccati, Search&& search);
+  static double microsecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+        .count();
+  }
   // Cold-start guess: x_k = x0, u_k = u_ref(t_k), K_k = 0.
   void guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref);
   // Substeps (and the pool's weights) from stiffness_ (adaptive) or their upper limit (reset).
@@ -144,6 +158,32 @@ class OcpSolver {
   ocp::QuadraticApproximation qf_;
   RiccatiRecursion riccati_;
 };
+
+template <class Riccati, class Search>
+double OcpSolver::step(SolverResult& result, Riccati&& riccati, Search&& search) {
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    auto start = std::chrono::steady_clock::now();
+    const RiccatiOutcome back = riccati();
+    result.timings.backward_pass += microsecondsSince(start);
+    if (back != RiccatiOutcome::kOk) {
+      result.status = back == RiccatiOutcome::kRegularizationLimit
+                          ? SolverStatus::kRegularizationLimit
+                          : SolverStatus::kNonFinite;
+      mu_ = settings_.initial_regularization;
+      return 0.0;
+    }
+    start = std::chrono::steady_clock::now();
+    const double accepted = search();
+    result.timings.line_search += microsecondsSince(start);
+    if (accepted > 0.0) return accepted;
+    mu_ = std::max(mu_, 1e-6) * 100.0;
+    if (mu_ > settings_.max_regularization) break;
+  }
+  result.status = SolverStatus::kNoDescent;
+  result.step = 0.0;
+  mu_ = settings_.initial_regularization;
+  return 0.0;
+}
 
 // The solver that settings.algorithm names.
 std::unique_ptr<OcpSolver> makeOcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
