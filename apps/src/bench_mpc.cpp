@@ -171,16 +171,14 @@ solver::Algorithm algorithmNamed(const std::string& name) {
   throw std::invalid_argument("--solvers: unknown solver '" + name + "' (slq or sqp)");
 }
 
-// {"<threads key>": stats, ...} of one solver, and the same pairs without braces.
+// "<threads key>": stats, ... of one solver.
 template <class Stats>
-std::string bySolver(const BenchMpcOptions& o, const std::string& name, Stats&& stats,
-                     std::string& pairs) {
-  pairs.clear();
-  for (int threads : o.threads) {
-    if (!pairs.empty()) pairs += ", ";
-    pairs += fmt::format("\"{}\": {}", threadsKey(threads), stats(algorithmNamed(name), threads));
-  }
-  return "{" + pairs + "}";
+std::string threadPairs(const BenchMpcOptions& o, const std::string& name, Stats&& stats) {
+  std::string pairs;
+  for (int threads : o.threads)
+    pairs += fmt::format("{}\"{}\": {}", pairs.empty() ? "" : ", ", threadsKey(threads),
+                         stats(algorithmNamed(name), threads));
+  return pairs;
 }
 
 // The JSON tail: the first solver's pairs at the top level, "solver" and "solvers".
@@ -188,14 +186,13 @@ template <class Stats>
 std::string solversJson(const BenchMpcOptions& o, Stats&& stats) {
   if (o.solvers.empty() || o.threads.empty())
     throw std::invalid_argument("bench mpc: --solvers and --threads need at least one value");
-  std::string first_pairs, all, pairs;
+  std::string first, all;
   for (size_t i = 0; i < o.solvers.size(); ++i) {
-    const std::string one = bySolver(o, o.solvers[i], stats, pairs);
-    if (i == 0) first_pairs = pairs;
-    all += fmt::format("{}\"{}\": {}", i ? ", " : "", o.solvers[i], one);
+    const std::string pairs = threadPairs(o, o.solvers[i], stats);
+    if (i == 0) first = pairs;
+    all += fmt::format("{}\"{}\": {{{}}}", i ? ", " : "", o.solvers[i], pairs);
   }
-  return fmt::format("\"solver\": \"{}\", {}, \"solvers\": {{{}}}", o.solvers.front(), first_pairs,
-                     all);
+  return fmt::format("\"solver\": \"{}\", {}, \"solvers\": {{{}}}", o.solvers.front(), first, all);
 }
 
 }  // namespace

@@ -14,7 +14,8 @@ IntervalWorkspace::IntervalWorkspace(int nx, int nu)
       p2(nx, nx),
       p4(nx, nx),
       psi(nx, nx),
-      bd_sub(nx, nu) {}
+      bd_sub(nx, nu),
+      bd_acc(nx, nu) {}
 
 double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w) {
   w.p2.noalias() = a * a;
@@ -32,7 +33,6 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w);
     const int n = std::max(1, substeps);
     const double hs = h / n;
-    const int nx = static_cast<int>(w.a_c.rows());
     // p4 = X / 4 + I, p2 = X / 3 p4 + I, psi = X / 2 p2 + I, phi = X psi + I (into ad)
     w.p4 = (hs / 4.0) * w.a_c;
     w.p4.diagonal().array() += 1.0;
@@ -46,8 +46,8 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     ad = w.p4;
     bd = w.bd_sub;
     for (int i = 1; i < n; ++i) {  // bd <- Phi bd + Gamma, ad <- Phi ad
-      w.zoh.f.topLeftCorner(nx, bd.cols()).noalias() = w.p4 * bd;
-      bd = w.zoh.f.topLeftCorner(nx, bd.cols()) + w.bd_sub;
+      w.bd_acc.noalias() = w.p4 * bd;
+      bd = w.bd_acc + w.bd_sub;
       w.p2.noalias() = w.p4 * ad;
       ad = w.p2;
     }

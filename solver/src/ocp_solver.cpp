@@ -62,6 +62,7 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
     max_substeps_.push_back(rk4Substeps(h, settings_.max_integration_step));
   substeps_ = max_substeps_;
   weights_.assign(n_, 0.0);
+  substep_weights_.assign(n_, 0.0);
   stiffness_.assign(n_, 0.0);
   adaptSubsteps(false);
   for (int w = 0; w < pool_.threads(); ++w)
@@ -94,6 +95,7 @@ void OcpSolver::adaptSubsteps(bool from_stiffness) {
       n = std::isfinite(wanted) ? std::clamp(static_cast<int>(std::min(wanted, 1e6)), 1, n) : n;
     }
     substeps_[k] = n;
+    substep_weights_[k] = n;
     // dynamics derivative evaluations of the interval model
     const bool exact = settings_.linearization == Linearization::kExactRk4 ||
                        (settings_.linearization == Linearization::kNodeExponential && n == 1);
@@ -133,7 +135,12 @@ void OcpSolver::shiftTo(double t0) {
   setTimes(t0);
 }
 
-void OcpSolver::guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref) {
+OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref) {
+  if (!std::isfinite(t0) || x0.size() != nx_ || !x0.allFinite()) return Start::kInvalid;
+  if (has_solution_ && t0 >= t_[0]) {
+    if (t0 > t_[0]) shiftTo(t0);
+    return Start::kWarm;
+  }
   setTimes(t0);
   for (int k = 0; k <= n_; ++k)
     x_[k] = x0;
@@ -141,6 +148,9 @@ void OcpSolver::guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& r
     ref.input(t_[k], u_[k]);
     k_[k].setZero();
   }
+  adaptSubsteps(false);
+  has_solution_ = true;
+  return Start::kCold;
 }
 
 bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next) {

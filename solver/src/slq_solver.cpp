@@ -35,26 +35,20 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
 SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref,
                               int iterations) {
   SolverResult result;
-  if (!std::isfinite(t0) || x0.size() != nx_ || !x0.allFinite()) {
+  const Start start_kind = begin(t0, x0, ref);
+  if (start_kind == Start::kInvalid) {
     result.status = SolverStatus::kNonFinite;
     return result;
   }
-  if (!has_solution_) {
-    // Cold start: around the guess x_k = x0, u_k = u_ref(t_k) compute the Riccati gains once, so
-    // that the first rollout is stabilized by feedback (an unstable robot rolled out with
-    // open-loop inputs falls over and its linearization is useless).
-    guess(t0, x0, ref);
+  if (start_kind == Start::kCold) {
+    // Around the guess compute the Riccati gains once, so that the first rollout is stabilized
+    // by feedback (an unstable robot rolled out with open-loop inputs falls over and its
+    // linearization is useless).
     double unused = 0.0;
     if (!linearize(ref, nullptr) || backward(nullptr, unused) != RiccatiOutcome::kOk)
       for (auto& gain : k_)
         gain.setZero();
     mu_ = settings_.initial_regularization;
-    has_solution_ = true;
-  } else if (t0 > t_[0]) {
-    shiftTo(t0);
-  } else if (t0 < t_[0]) {
-    has_solution_ = false;
-    return solve(t0, x0, ref, iterations);
   }
   // 1. Rollout of the current policy from the measured state.
   auto start = std::chrono::steady_clock::now();

@@ -16,8 +16,7 @@ SqpSolver::SqpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
       ut_(u_),
       ft_(f_),
       node_cost_(n_, 0.0),
-      node_defect_(n_, 0.0),
-      eval_weights_(n_, 0.0) {}
+      node_defect_(n_, 0.0) {}
 
 bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
                               double& cost, double& defect) {
@@ -40,7 +39,7 @@ bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref,
       node_defect_[k] = (ft_[k] - xt_[k + 1]).squaredNorm();
     }
   };
-  pool_.parallelFor(n_, body, eval_weights_.data());
+  pool_.parallelFor(n_, body, substep_weights_.data());
   for (const auto& w : workers_)
     if (!w->ok) return false;
   cost = ocp::terminalCost(problem_, workers_[0]->data, ref, t_[n_], xt_[n_]);
@@ -56,31 +55,19 @@ bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref,
 SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref,
                               int iterations) {
   SolverResult result;
-  if (!std::isfinite(t0) || x0.size() != nx_ || !x0.allFinite()) {
+  const Start start_kind = begin(t0, x0, ref);
+  if (start_kind == Start::kInvalid) {
     result.status = SolverStatus::kNonFinite;
     return result;
   }
-  const bool warm = has_solution_;
-  if (!has_solution_) {
-    guess(t0, x0, ref);
-    mu_ = settings_.initial_regularization;
-    adaptSubsteps(false);
-    has_solution_ = true;
-  } else if (t0 > t_[0]) {
-    shiftTo(t0);
-  } else if (t0 < t_[0]) {
-    has_solution_ = false;
-    return solve(t0, x0, ref, iterations);
-  }
+  if (start_kind == Start::kCold) mu_ = settings_.initial_regularization;
   result.status = SolverStatus::kIterationLimit;
   for (int it = 0; it < iterations; ++it) {
     result.iterations = it + 1;
     // 1. Interval models, defects and cost at the current nodes (the substeps from the last
     // iteration's stiffness, when adaptive).
     const auto start = std::chrono::steady_clock::now();
-    if (settings_.adaptive_substeps && (it > 0 || warm)) adaptSubsteps(true);
-    for (int k = 0; k < n_; ++k)
-      eval_weights_[k] = substeps_[k];
+    if (settings_.adaptive_substeps && (it > 0 || start_kind == Start::kWarm)) adaptSubsteps(true);
     const bool lin_ok = linearize(ref, &f_);
     double cost = qf_.value, sq = (x0 - x_[0]).squaredNorm();
     for (int k = 0; k < n_; ++k) {

@@ -12,6 +12,7 @@
 
 #include "aimpc/ocp/box_soft_constraint.h"
 #include "aimpc/ocp/quadratic_cost.h"
+#include "equality_qp.h"
 #include "test_dynamics.h"
 
 namespace aimpc::solver {
@@ -95,13 +96,7 @@ TEST_P(OcpSolverContract, OneIterationSolvesLinearQuadraticProblemAsKkt) {
     c.block(row, k * nx, nx, nx) = -phi;
     c.block(row, (n + 1) * nx + k * nu, nx, nu) = -gamma;
   }
-  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(nz + nc, nz + nc);
-  kkt.topLeftCorner(nz, nz) = h;
-  kkt.topRightCorner(nz, nc) = c.transpose();
-  kkt.bottomLeftCorner(nc, nz) = c;
-  Eigen::VectorXd rhs(nz + nc);
-  rhs << -g, d;
-  const Eigen::VectorXd z = kkt.fullPivLu().solve(rhs);
+  const Eigen::VectorXd z = testing::solveEqualityQp(h, g, c, d);
   double max_err = 0.0;
   for (int k = 0; k <= n; ++k)
     max_err = std::max(max_err, (solver.states()[k] - z.segment(k * nx, nx)).cwiseAbs().maxCoeff());

@@ -8,6 +8,8 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "equality_qp.h"
+
 namespace aimpc::solver {
 namespace {
 
@@ -87,13 +89,7 @@ void kktSolution(const LqProblem& p, std::vector<Eigen::VectorXd>& dx,
     c.block(row, iu(k), nx, nu) = -p.b[k];
     d.segment(row, nx) = p.c[k];
   }
-  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(nz + nc, nz + nc);
-  kkt.topLeftCorner(nz, nz) = h;
-  kkt.topRightCorner(nz, nc) = c.transpose();
-  kkt.bottomLeftCorner(nc, nz) = c;
-  Eigen::VectorXd rhs(nz + nc);
-  rhs << -g, d;
-  const Eigen::VectorXd z = kkt.fullPivLu().solve(rhs);
+  const Eigen::VectorXd z = testing::solveEqualityQp(h, g, c, d);
   dx.resize(n + 1);
   du.resize(n);
   for (int k = 0; k <= n; ++k)

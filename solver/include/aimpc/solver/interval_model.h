@@ -36,7 +36,7 @@ struct IntervalWorkspace {
   Eigen::MatrixXd a_c, b_c;  // continuous linearization at the start node
   ZohWorkspace zoh;
   Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound; Horner scratch (kNodeRk4)
-  Eigen::MatrixXd psi, bd_sub;
+  Eigen::MatrixXd psi, bd_sub, bd_acc;
 };
 
 // |A^8|_1^(1/8) >= max |lambda_i(A)| (A square).

@@ -135,8 +135,11 @@ class OcpSolver {
     return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
         .count();
   }
-  // Cold-start guess: x_k = x0, u_k = u_ref(t_k), K_k = 0.
-  void guess(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref);
+  // The start of solve(): kInvalid for a non-finite t0 or x0 (of the wrong size); kCold without a
+  // solution or when t0 went back before the last solve's (the guess x_k = x0, u_k = u_ref(t_k),
+  // K_k = 0, substeps at their limit); kWarm otherwise, the solution shifted to t0.
+  enum class Start { kInvalid, kCold, kWarm };
+  Start begin(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref);
   // Substeps (and the pool's weights) from stiffness_ (adaptive) or their upper limit (reset).
   void adaptSubsteps(bool from_stiffness);
 
@@ -146,7 +149,8 @@ class OcpSolver {
   int nx_, nu_, n_;
   WorkerPool pool_;
   std::vector<std::unique_ptr<Worker>> workers_;
-  std::vector<double> weights_;  // work of each interval model (its substeps) for the pool
+  // work of each interval for the pool: its interval model, and its RK4 integration (substeps)
+  std::vector<double> weights_, substep_weights_;
   bool has_solution_ = false;
   double mu_;
   std::vector<double> t_, offsets_;

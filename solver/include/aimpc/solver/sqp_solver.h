@@ -42,7 +42,7 @@ class SqpSolver final : public OcpSolver {
   bool evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha, double& cost,
                      double& defect);
   std::vector<Eigen::VectorXd> f_, c_, dx_, du_, xt_, ut_, ft_;
-  std::vector<double> node_cost_, node_defect_, eval_weights_;
+  std::vector<double> node_cost_, node_defect_;
 };
 
 }  // namespace aimpc::solver
