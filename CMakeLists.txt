@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(AIMPC_BUILD_TESTS "Build the unit tests" ON)
 option(AIMPC_WERROR "Treat warnings as errors" OFF)
+option(AIMPC_BUILD_BENCHMARKS "Build the Google Benchmark of the MPC kernels (benchmarks/)" ON)
 # Shared by default: the data (models, config, scripts) is found at run time next to the library
 # file (sim::findDataDirectory, dladdr); a static build falls back to the executable's folder.
 option(BUILD_SHARED_LIBS "Build the aimpc libraries as shared libraries" ON)
@@ -84,6 +85,9 @@ add_subdirectory(sim)
 add_subdirectory(viz)
 add_subdirectory(config_io)
 add_subdirectory(apps)
+if(AIMPC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 # ---- Install and the exported package (find_package(aimpc)) ------------------------------------
 # Every library module: its target aimpc_<name> (build-tree alias aimpc::<name>), exported as

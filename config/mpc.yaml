@@ -12,10 +12,11 @@ grid:
                              # [1e-4, 1]; a stiff identified environment (MIAC's 60-100 N s/m on
                              # the light end effector) needs substeps: RK4 is stable for
                              # |l| h < 2.785
-  adaptive_substeps: false   # SQP only: the substeps of each interval from the stiffness of its
-                             # last interval model (the fastest mode |l| <= |A^8|^(1/8) of df/dx:
-                             # ceil(h |l| / 2)), at most those of max_integration_step; optional
-                             # key, default false
+  adaptive_substeps: true    # the substeps of each interval from the stiffness of its last
+                             # interval model (the fastest mode |l| <= |A^k|^(1/k) of df/dx,
+                             # k = 2, 4, 8: ceil(h |l| / 2)), at most those of
+                             # max_integration_step (the limit after a reset); optional key,
+                             # default false (docs/results.md: MPC update time)
 iterations_per_update: 1     # solver iterations per MPC update, in [1, 1000] (the paper: 1)
 solver:
   algorithm: slq             # slq (the paper's single-shooting SLQ: a sequential rollout of the

@@ -129,8 +129,6 @@ std::string doorStatsJson(const BenchMpcOptions& o, solver::Algorithm algorithm,
   prepareRun(command, run, effective);
   run.mpc.solver.threads = threads;
   run.mpc.solver.algorithm = algorithm;
-  run.mpc.solver.adaptive_substeps =
-      run.mpc.solver.adaptive_substeps && algorithm == solver::Algorithm::kSqp;
   if (o.updates > 0)  // stop after that many updates instead of at the end of the task
     run.scenario.duration = o.updates * run.scenario.mpc_period - run.scenario.settle_time;
   if (run.scenario.duration <= 0.0)
@@ -239,7 +237,6 @@ std::string benchMpc(const BenchMpcOptions& options) {
     mpc::MpcSettings s = settings;
     s.solver.algorithm = a;
     s.solver.threads = threads;
-    s.solver.adaptive_substeps = s.solver.adaptive_substeps && a == solver::Algorithm::kSqp;
     return statsJson(run(robot, circle, s));
   });
   return fmt::format(

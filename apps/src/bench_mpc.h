@@ -12,11 +12,10 @@
 // after that many (settling included).
 // Per-update wall time p50/p99/max and the split (rollout, linearization, backward pass, line
 // search) for every solver of --solvers (default: the configured solver.algorithm, then the
-// other; grid.adaptive_substeps applies to the SQP only) and every worker-thread count of --threads
-// (default 1, 2), printed as one JSON object: the first solver's figures under the top-level keys
-// `one_thread`, `two_threads`
-// (`threads_<n>` for other counts) with its name in `solver`, every solver's under
-// `solvers.<name>`.
+// other; the rest of the solver settings as configured) and every worker-thread count of
+// --threads (default 1, 2), printed as one JSON object: the first solver's figures under the
+// top-level keys `one_thread`, `two_threads` (`threads_<n>` for other counts) with its name in
+// `solver`, every solver's under `solvers.<name>`.
 #pragma once
 
 #include <string>

@@ -55,10 +55,6 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
                            ? solver::Algorithm::kSqp
                            : solver::Algorithm::kSlq;
   s.solver.threads = solver.integer("threads", 1, 64);
-  if (s.solver.adaptive_substeps && s.solver.algorithm != solver::Algorithm::kSqp)
-    grid.reject("adaptive_substeps",
-                "needs solver.algorithm: sqp (SLQ's rollouts are closed loop: their stiffness "
-                "includes the feedback gains)");
   const std::string linearization =
       solver.choiceOr("linearization", "exact_rk4", {"exact_rk4", "node_exponential", "node_rk4"});
   s.solver.linearization = linearization == "node_exponential"

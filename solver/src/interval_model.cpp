@@ -17,31 +17,68 @@ IntervalWorkspace::IntervalWorkspace(int nx, int nu)
       bd_sub(nx, nu),
       bd_acc(nx, nu) {}
 
-double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w) {
-  w.p2.noalias() = a * a;
+namespace {
+
+// out = s A m, using A = [0 I; A_vq A_vv] when second_order (the top rows are m's bottom rows).
+void scaledJacobianProduct(double s, const Eigen::MatrixXd& a, const Eigen::MatrixXd& m,
+                           bool second_order, Eigen::MatrixXd& out) {
+  if (!second_order) {
+    out.noalias() = s * a * m;
+    return;
+  }
+  const Eigen::Index nv = a.rows() / 2;
+  out.topRows(nv) = s * m.bottomRows(nv);
+  out.bottomRows(nv).noalias() = s * a.bottomRows(nv) * m;
+}
+
+}  // namespace
+
+double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w, double enough) {
+  // |A^2k|^(1/2k) <= |A^k|^(1/k) (a submultiplicative norm): each squaring can only tighten
+  const auto norm = [](const Eigen::MatrixXd& p, double power) {
+    return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
+  };
+  scaledJacobianProduct(1.0, a, a, isSecondOrder(a), w.p2);
+  double bound = norm(w.p2, 2.0);
+  if (bound <= enough) return bound;
   w.p4.noalias() = w.p2 * w.p2;
+  bound = norm(w.p4, 4.0);
+  if (bound <= enough) return bound;
   w.p2.noalias() = w.p4 * w.p4;  // A^8
-  return std::pow(w.p2.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / 8.0);
+  return norm(w.p2, 8.0);
+}
+
+bool isSecondOrder(const Eigen::MatrixXd& a) {
+  const Eigen::Index nx = a.rows(), nv = nx / 2;
+  if (nx == 0 || nx % 2 != 0 || a.cols() != nx) return false;
+  return (a.topLeftCorner(nv, nv).array() == 0.0).all() && a.topRightCorner(nv, nv).isIdentity(0.0);
 }
 
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
-                       ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness) {
+                       ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness,
+                       double stiffness_enough) {
   if (method == Linearization::kNodeRk4) {
     if (!f.linearize(data, t, x, u, w.xdot, w.a_c, w.b_c)) return false;
-    if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w);
+    if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w, stiffness_enough);
     const int n = std::max(1, substeps);
     const double hs = h / n;
+    const Eigen::Index nv = w.a_c.rows() / 2;
+    const bool second_order = isSecondOrder(w.a_c) && (w.b_c.topRows(nv).array() == 0.0).all();
     // p4 = X / 4 + I, p2 = X / 3 p4 + I, psi = X / 2 p2 + I, phi = X psi + I (into ad)
     w.p4 = (hs / 4.0) * w.a_c;
     w.p4.diagonal().array() += 1.0;
-    w.p2.noalias() = (hs / 3.0) * w.a_c * w.p4;
+    scaledJacobianProduct(hs / 3.0, w.a_c, w.p4, second_order, w.p2);
     w.p2.diagonal().array() += 1.0;
-    w.psi.noalias() = (hs / 2.0) * w.a_c * w.p2;
+    scaledJacobianProduct(hs / 2.0, w.a_c, w.p2, second_order, w.psi);
     w.psi.diagonal().array() += 1.0;
-    w.bd_sub.noalias() = hs * w.psi * w.b_c;  // Gamma
-    w.p4.noalias() = hs * w.a_c * w.psi;      // Phi - I
+    if (second_order) {  // Gamma = hs psi B, B = [0; B_v]
+      w.bd_sub.noalias() = hs * w.psi.rightCols(nv) * w.b_c.bottomRows(nv);
+    } else {
+      w.bd_sub.noalias() = hs * w.psi * w.b_c;
+    }
+    scaledJacobianProduct(hs, w.a_c, w.psi, second_order, w.p4);  // Phi - I
     w.p4.diagonal().array() += 1.0;
     ad = w.p4;
     bd = w.bd_sub;
@@ -57,13 +94,14 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
   if (method == Linearization::kExactRk4 || substeps <= 1) {
     Eigen::VectorXd& end = x_next ? *x_next : w.xdot;
     if (!rk4IntegrateDerivatives(f, data, t, x, u, h, substeps, w.rk4, end, ad, bd)) return false;
-    if (stiffness) *stiffness = spectralRadiusBound(w.rk4.a, w);  // the last stage's df/dx
+    if (stiffness)
+      *stiffness = spectralRadiusBound(w.rk4.a, w, stiffness_enough);  // the last stage's df/dx
     return true;
   }
   if (!f.linearize(data, t, x, u, w.xdot, w.a_c, w.b_c) ||
       !zohDiscretize(w.a_c, w.b_c, h, w.zoh, ad, bd))
     return false;
-  if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w);
+  if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w, stiffness_enough);
   return !x_next || rk4Integrate(f, data, t, x, u, h, substeps, w.rk4, *x_next);
 }
 

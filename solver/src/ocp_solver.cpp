@@ -54,10 +54,6 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
     throw std::invalid_argument("solver: step_factor must be in (0, 1)");
   if (!(settings_.max_integration_step >= 0.0) || !std::isfinite(settings_.max_integration_step))
     throw std::invalid_argument("solver: max_integration_step must be finite and >= 0");
-  if (settings_.adaptive_substeps && settings_.algorithm != Algorithm::kSqp)
-    throw std::invalid_argument(
-        "solver: adaptive_substeps needs the SQP (SLQ's rollouts are closed loop: their "
-        "stiffness includes the feedback gains)");
   for (double h : grid_.steps)
     max_substeps_.push_back(rk4Substeps(h, settings_.max_integration_step));
   substeps_ = max_substeps_;
@@ -153,25 +149,34 @@ OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::
   return Start::kCold;
 }
 
+bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
+                             const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
+                             Eigen::VectorXd* x_next) {
+  const bool good = linearizeInterval(
+      *problem_.dynamics, *w.data.dynamics, settings_.linearization, t_[k], x[k], u[k],
+      grid_.steps[k], substeps_[k], w.interval, x_next, a_[k], b_[k],
+      settings_.adaptive_substeps && max_substeps_[k] > 1 ? &stiffness_[k] : nullptr,
+      2.0 / grid_.steps[k]);
+  ocp::runningQuadratic(problem_, w.data, ref, t_[k], x[k], u[k], grid_.steps[k], q_[k]);
+  return good && std::isfinite(q_[k].value) && q_[k].dx.allFinite() && q_[k].du.allFinite() &&
+         q_[k].dxx.allFinite() && q_[k].duu.allFinite();
+}
+
+bool OcpSolver::linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Reference& ref) {
+  ocp::terminalQuadratic(problem_, workers_[0]->data, ref, t_[n_], x_end, qf_);
+  return std::isfinite(qf_.value) && qf_.dx.allFinite() && qf_.dxx.allFinite();
+}
+
 bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next) {
   for (auto& w : workers_)
     w->ok = true;
   auto body = [&](int worker, int begin, int end) {
     Worker& w = *workers_[worker];
-    for (int k = begin; k < end; ++k) {
-      const bool good = linearizeInterval(
-          *problem_.dynamics, *w.data.dynamics, settings_.linearization, t_[k], x_[k], u_[k],
-          grid_.steps[k], substeps_[k], w.interval, x_next ? &(*x_next)[k] : nullptr, a_[k], b_[k],
-          settings_.adaptive_substeps ? &stiffness_[k] : nullptr);
-      ocp::runningQuadratic(problem_, w.data, ref, t_[k], x_[k], u_[k], grid_.steps[k], q_[k]);
-      if (!good || !std::isfinite(q_[k].value) || !q_[k].dx.allFinite() || !q_[k].du.allFinite() ||
-          !q_[k].dxx.allFinite() || !q_[k].duu.allFinite())
-        w.ok = false;
-    }
+    for (int k = begin; k < end; ++k)
+      if (!linearizeOne(w, k, x_, u_, ref, x_next ? &(*x_next)[k] : nullptr)) w.ok = false;
   };
   pool_.parallelFor(n_, body, weights_.data());
-  ocp::terminalQuadratic(problem_, workers_[0]->data, ref, t_[n_], x_[n_], qf_);
-  bool all = std::isfinite(qf_.value) && qf_.dx.allFinite() && qf_.dxx.allFinite();
+  bool all = linearizeTerminal(x_[n_], ref);
   for (const auto& w : workers_)
     all = all && w->ok;
   return all;

@@ -15,21 +15,55 @@ SlqSolver::SlqSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
                      SolverSettings settings)
     : OcpSolver(problem, std::move(grid), settings), xt_(x_), ut_(u_) {}
 
-double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha) {
+double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
+                          std::atomic<int>* ready) {
   Worker& w = *workers_[0];
   xt_[0] = x0;
   double cost = 0.0;
-  for (int k = 0; k < n_; ++k) {
+  int k = 0;
+  for (; k < n_; ++k) {
     ut_[k] = u_[k];
     if (alpha != 0.0) ut_[k] += alpha * l_[k];
     ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
+    if (ready) ready->store(k + 1, std::memory_order_release);  // (xt_[k], ut_[k]) are final
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
     if (!rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k], grid_.steps[k],
                       substeps_[k], w.interval.rk4, xt_[k + 1]))
-      return kNaN;
+      break;
   }
+  if (ready) ready->store(n_, std::memory_order_release);  // on failure too: nobody waits on
+  if (k < n_) return kNaN;
   cost += ocp::terminalCost(problem_, w.data, ref, t_[n_], xt_[n_]);
   return std::isfinite(cost) ? cost : kNaN;
+}
+
+double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref,
+                                      bool& linearized, SolverTimings& timings) {
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<int> ready{0}, next{0};
+  double cost = kNaN, rollout_us = 0.0;
+  for (auto& w : workers_)
+    w->ok = true;
+  auto body = [&](int worker, int, int) {
+    if (worker == 0) {
+      cost = rollout(x0, ref, 0.0, &ready);
+      rollout_us = microsecondsSince(start);
+    }
+    Worker& w = *workers_[worker];
+    for (int k = next.fetch_add(1, std::memory_order_relaxed); k < n_;
+         k = next.fetch_add(1, std::memory_order_relaxed)) {
+      while (ready.load(std::memory_order_acquire) <= k)
+        WorkerPool::relax();
+      if (!linearizeOne(w, k, xt_, ut_, ref, nullptr)) w.ok = false;
+    }
+  };
+  pool_.parallelFor(pool_.threads(), body);
+  linearized = std::isfinite(cost) && linearizeTerminal(xt_[n_], ref);
+  for (const auto& w : workers_)
+    linearized = linearized && w->ok;
+  timings.rollout += rollout_us;
+  timings.linearization += microsecondsSince(start) - rollout_us;
+  return cost;
 }
 
 SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref,
@@ -50,10 +84,11 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
         gain.setZero();
     mu_ = settings_.initial_regularization;
   }
-  // 1. Rollout of the current policy from the measured state.
-  auto start = std::chrono::steady_clock::now();
-  double cost = rollout(x0, ref, 0.0);
-  result.timings.rollout += microsecondsSince(start);
+  if (settings_.adaptive_substeps && start_kind == Start::kWarm) adaptSubsteps(true);
+  // 1.-2. Rollout of the current policy from the measured state, and the interval models around
+  // it (as its nodes come out, when there are worker threads).
+  bool linearized = false;
+  double cost = rolloutAndLinearize(x0, ref, linearized, result.timings);
   if (!std::isfinite(cost)) {
     result.status = SolverStatus::kNonFinite;
     return result;
@@ -64,10 +99,12 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   result.status = SolverStatus::kIterationLimit;
   for (int it = 0; it < iterations; ++it) {
     result.iterations = it + 1;
-    start = std::chrono::steady_clock::now();
-    const bool lin_ok = linearize(ref, nullptr);
-    result.timings.linearization += microsecondsSince(start);
-    if (!lin_ok) {
+    if (it > 0) {  // around the last accepted rollout
+      const auto start = std::chrono::steady_clock::now();
+      linearized = linearize(ref, nullptr);
+      result.timings.linearization += microsecondsSince(start);
+    }
+    if (!linearized) {
       result.status = SolverStatus::kNonFinite;
       return result;
     }

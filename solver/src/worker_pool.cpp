@@ -5,16 +5,6 @@
 #include <string>
 
 namespace aimpc::solver {
-namespace {
-
-inline void cpuRelax() {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#endif
-}
-
-}  // namespace
-
 WorkerPool::WorkerPool(int threads, std::chrono::microseconds spin)
     : threads_(threads), spin_(spin) {
   if (threads < 1 || threads > kMaxThreads)
@@ -89,7 +79,7 @@ void WorkerPool::run(int n, Task task, void* context, const double* weights) {
       done_cv_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
       break;
     }
-    cpuRelax();
+    relax();
   }
 }
 
@@ -105,7 +95,7 @@ void WorkerPool::workerLoop(int worker) {
         });
         break;
       }
-      cpuRelax();
+      relax();
     }
     if (stop_.load()) return;
     seen = generation_.load(std::memory_order_acquire);

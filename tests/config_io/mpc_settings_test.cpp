@@ -80,11 +80,11 @@ TEST(MpcSettings, AlgorithmSelectsTheSolver) {
   const std::string adaptive = "  adaptive_substeps: true\n";
   s.insert(s.find("iterations_per_update"), adaptive);
   EXPECT_TRUE(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.adaptive_substeps);
-  std::string with_slq = slq;
+  std::string with_slq = slq;  // both solvers hold u over an interval: SLQ takes it too
   with_slq.insert(with_slq.find("iterations_per_update"), adaptive);
-  EXPECT_EQ(errorOf(with_slq),
-            "mpc.yaml:6: grid.adaptive_substeps: needs solver.algorithm: sqp (SLQ's rollouts are "
-            "closed loop: their stiffness includes the feedback gains)");
+  const auto slq_settings = readMpcSettings(loadYamlString(with_slq, "mpc.yaml").root());
+  EXPECT_TRUE(slq_settings.solver.adaptive_substeps);
+  EXPECT_EQ(slq_settings.solver.algorithm, solver::Algorithm::kSlq);
 }
 
 std::string with(const std::string& from, const std::string& to) {

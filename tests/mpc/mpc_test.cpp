@@ -228,7 +228,7 @@ TEST(Mpc, BallbotUpdateAllocatesNothingAfterWarmUp) {
       MpcSettings s = shippedGrid();
       s.solver.threads = threads;
       s.solver.algorithm = algorithm;
-      s.solver.adaptive_substeps = algorithm == solver::Algorithm::kSqp;
+      s.solver.adaptive_substeps = true;
       Mpc mpc(problem, s);
       Eigen::VectorXd u(pm.robot.nu());
       for (int i = 0; i < 3; ++i)
@@ -265,7 +265,7 @@ TEST(Mpc, BallbotEnvironmentUpdateAllocatesNothingAfterWarmUp) {
   for (const auto algorithm : {solver::Algorithm::kSlq, solver::Algorithm::kSqp}) {
     MpcSettings s = shippedGrid();
     s.solver.algorithm = algorithm;
-    s.solver.adaptive_substeps = algorithm == solver::Algorithm::kSqp;
+    s.solver.adaptive_substeps = true;
     Mpc mpc(problem, s);
     for (int i = 0; i < 3; ++i) {
       env->setParameters(e, 0.005);

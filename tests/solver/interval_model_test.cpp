@@ -46,6 +46,33 @@ TEST(IntervalModel, NodeRk4IsExactForLinearDynamics) {
   }
 }
 
+// The second-order form x = [q; v], qdot = v (A = [0 I; K D], B = [0; B_v]) takes the blocked
+// products; they give RK4's Jacobians as the dense ones do.
+TEST(IntervalModel, NodeRk4IsExactForSecondOrderLinearDynamics) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(4, 4), b = Eigen::MatrixXd::Zero(4, 2);
+  a.topRightCorner(2, 2).setIdentity();
+  a.bottomRows(2) << -30, 4, -2, 0.5, 6, -12, 1, -3;
+  b.bottomRows(2) << 1, 0.5, -0.5, 2;
+  EXPECT_TRUE(isSecondOrder(a));
+  Eigen::MatrixXd general = a;
+  general(0, 0) = 1e-3;
+  EXPECT_FALSE(isSecondOrder(general));
+  general = a;
+  general(1, 3) = 0.999;
+  EXPECT_FALSE(isSecondOrder(general));
+  EXPECT_FALSE(isSecondOrder(Eigen::MatrixXd::Zero(3, 3)));
+  const LinearDynamics f(a, b);
+  const Eigen::Vector4d x(0.3, -0.2, 0.1, 0.5);
+  const Eigen::Vector2d u(0.5, -1.0);
+  for (int substeps : {1, 3}) {
+    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.2, substeps);
+    const Jacobians node = model(f, Linearization::kNodeRk4, x, u, 0.2, substeps);
+    EXPECT_LT((node.ad - exact.ad).cwiseAbs().maxCoeff(), 1e-13) << substeps;
+    EXPECT_LT((node.bd - exact.bd).cwiseAbs().maxCoeff(), 1e-13) << substeps;
+    EXPECT_EQ(node.end, exact.end) << substeps;
+  }
+}
+
 TEST(IntervalModel, NodeRk4IsSecondOrderOnANonlinearPendulum) {
   const PendulumDynamics f;
   const Eigen::Vector2d x(2.0, 1.5);
@@ -75,6 +102,15 @@ TEST(IntervalModel, StiffnessBoundLiesJustAboveTheSpectralRadius) {
   const double bound = spectralRadiusBound(a, w);
   EXPECT_GE(bound, rho);
   EXPECT_LT(bound, 1.3 * rho) << rho;
+  // `enough` stops the squarings at the first bound below it: |A^2|^(1/2), then |A^4|^(1/4)
+  const Eigen::MatrixXd a2 = a * a, a4 = a2 * a2;
+  const double b2 = std::sqrt(a2.cwiseAbs().colwise().sum().maxCoeff());
+  const double b4 = std::pow(a4.cwiseAbs().colwise().sum().maxCoeff(), 0.25);
+  EXPECT_NEAR(spectralRadiusBound(a, w, 1e9), b2, 1e-12 * b2);
+  EXPECT_NEAR(spectralRadiusBound(a, w, 0.5 * (b2 + b4)), b4, 1e-12 * b4);
+  EXPECT_GE(b2, b4);
+  EXPECT_GE(b4, bound);
+  EXPECT_GT(b2, 1.05 * bound);  // the squarings tighten it here
 }
 
 }  // namespace

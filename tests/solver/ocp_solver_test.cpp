@@ -260,6 +260,30 @@ TEST_P(OcpSolverContract, NonFiniteDynamicsFailAndKeepTheLastSolution) {
   (void)before;
 }
 
+// Dynamics that fail halfway along the horizon (t >= 0.75 s of 1.5 s) fail the solve with worker
+// threads too (the SLQ's workers model the intervals while its rollout runs), and the solver
+// goes on once they are finite again.
+TEST_P(OcpSolverContract, DynamicsFailingHalfwayFailWithWorkerThreads) {
+  for (int threads : {1, 2}) {
+    auto dyn = std::make_shared<PendulumDynamics>();
+    const auto p = pendulumProblem(dyn);
+    ocp::Reference ref(2, 1);
+    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+    SolverSettings settings;
+    settings.threads = threads;
+    const auto solver = make(p, TimeGrid::uniform(30, 1.5), settings);
+    ASSERT_TRUE(succeeded(solver->solve(0.0, Eigen::Vector2d(0.2, 0), ref, 2).status));
+    dyn->nan_from_time = 0.75;
+    EXPECT_EQ(solver->solve(0.01, Eigen::Vector2d(0.2, 0), ref, 1).status, SolverStatus::kNonFinite)
+        << threads << " thread(s)";
+    for (const auto& u : solver->inputs())
+      EXPECT_TRUE(u.allFinite());
+    dyn->nan_from_time = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(succeeded(solver->solve(0.02, Eigen::Vector2d(0.2, 0), ref, 1).status))
+        << threads << " thread(s)";
+  }
+}
+
 TEST(TimeGrid, GeometricSumsToHorizonAndGrows) {
   const TimeGrid g = TimeGrid::geometric(30, 1.5, 0.01);
   EXPECT_NEAR(g.horizon(), 1.5, 1e-12);
@@ -392,11 +416,14 @@ TEST(SqpSolver, ConvergesToTheOptimumSlqFinds) {
 namespace aimpc::solver {
 namespace {
 
-// Adaptive substeps: on the stiff mode of SubstepsMakeTheRolloutFollowAStiffMode (lambda = -65
+// Adaptive substeps, with both solvers (each holds u over an interval, so a substep integrates
+// the open-loop f): on the stiff mode of SubstepsMakeTheRolloutFollowAStiffMode (lambda = -65
 // 1/s) an interval h gets ceil(h rho / 2) substeps with rho the Gelfand bound, just above 65,
 // at most ceil(h / max_integration_step); the states still follow the closed form. On the
 // pendulum (|lambda| about 3 1/s) every interval gets one.
-TEST(SqpSolver, AdaptiveSubstepsFollowTheFastestMode) {
+class AdaptiveSubsteps : public ::testing::TestWithParam<Algorithm> {};
+
+TEST_P(AdaptiveSubsteps, FollowTheFastestMode) {
   Eigen::MatrixXd a(3, 3), b(3, 1);
   a << -65, 1, 0, 0, 0, 2, 0, -2, 0;
   b << 1, 0, 0;
@@ -408,7 +435,7 @@ TEST(SqpSolver, AdaptiveSubstepsFollowTheFastestMode) {
   ref.setConstant(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1));
   const TimeGrid grid = TimeGrid::geometric(40, 1.5, 0.01);
   SolverSettings settings;
-  settings.algorithm = Algorithm::kSqp;
+  settings.algorithm = GetParam();
   settings.adaptive_substeps = true;
   settings.max_integration_step = 0.005;
   const auto solver = makeOcpSolver(p, grid, settings);
@@ -416,6 +443,10 @@ TEST(SqpSolver, AdaptiveSubstepsFollowTheFastestMode) {
     EXPECT_EQ(solver->substeps()[k], rk4Substeps(grid.steps[k], 0.005));
   const Eigen::Vector3d x0(0.0, 0.0, 1.0);
   ASSERT_TRUE(succeeded(solver->solve(0.0, x0, ref, 3).status));
+  // the SLQ adapts before its next rollout: at the start of the next solve
+  if (GetParam() == Algorithm::kSlq) {
+    ASSERT_TRUE(succeeded(solver->solve(0.0, x0, ref, 1).status));
+  }
   int fewer = 0;
   for (int k = 0; k < grid.intervals(); ++k) {
     const int n = solver->substeps()[k], lo = static_cast<int>(std::ceil(grid.steps[k] * 65 / 2));
@@ -439,16 +470,14 @@ TEST(SqpSolver, AdaptiveSubstepsFollowTheFastestMode) {
   up.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
   const auto swing = makeOcpSolver(pendulum, grid, settings);
   ASSERT_TRUE(succeeded(swing->solve(0.0, Eigen::Vector2d(0.3, 0.0), up, 2).status));
+  ASSERT_TRUE(succeeded(swing->solve(0.0, Eigen::Vector2d(0.3, 0.0), up, 1).status));
   for (int k = 0; k < grid.intervals(); ++k)
     EXPECT_EQ(swing->substeps()[k], 1) << "interval " << k;
-  settings.algorithm = Algorithm::kSlq;
-  try {
-    makeOcpSolver(pendulum, grid, settings);
-    FAIL() << "SLQ took adaptive substeps";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("adaptive_substeps needs the SQP"), std::string::npos);
-  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Solvers, AdaptiveSubsteps,
+                         ::testing::Values(Algorithm::kSlq, Algorithm::kSqp),
+                         [](const auto& info) { return std::string(toString(info.param)); });
 
 }  // namespace
 }  // namespace aimpc::solver

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "aimpc/ocp/dynamics.h"
 
@@ -40,17 +41,18 @@ class PendulumDynamics : public ocp::Dynamics {
   bool inject_nan = false;  // makes every evaluation return NaN
   // The next nan_evaluations evaluations return NaN (a transient fault), then normal ones.
   mutable int nan_evaluations = 0;
+  double nan_from_time = std::numeric_limits<double>::infinity();  // NaN at t >= this [s]
   int nx() const override { return 2; }
   int nu() const override { return 1; }
   std::unique_ptr<ocp::DynamicsData> createData() const override {
     return std::make_unique<ocp::DynamicsData>();
   }
-  bool flow(ocp::DynamicsData&, double, ocp::ConstVectorRef x, ocp::ConstVectorRef u,
+  bool flow(ocp::DynamicsData&, double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u,
             ocp::VectorRef xdot) const override {
     const double ml2 = mass * length * length;
     xdot[0] = x[1];
     xdot[1] = (mass * gravity * length * std::sin(x[0]) - damping * x[1] + u[0]) / ml2;
-    if (inject_nan) xdot[1] = std::nan("");
+    if (inject_nan || t >= nan_from_time) xdot[1] = std::nan("");
     if (nan_evaluations > 0) {
       --nan_evaluations;
       xdot[1] = std::nan("");

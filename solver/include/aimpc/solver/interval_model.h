@@ -16,9 +16,13 @@
 //                     RK4 of the nonlinear dynamics). Stable where RK4 is.
 // With `stiffness` not null it also receives rho >= the spectral radius [1/s] of the continuous
 // Jacobian df/dx at a point of the interval (the start node for kNodeExponential on substepped
-// intervals, the last RK4 stage otherwise), by Gelfand's bound rho = |A^8|_1^(1/8) (three
-// squarings; within 4 % of the largest |lambda| on the ballbot, whose Gershgorin bound is 13
-// times too large): the fastest mode that explicit RK4 must resolve (|lambda| h < 2.785).
+// intervals and kNodeRk4, the last RK4 stage otherwise), by Gelfand's bound |A^k|_1^(1/k) for
+// k = 2, 4, 8 (squarings; at k = 8 within 4 % of the largest |lambda| on the ballbot, whose
+// Gershgorin bound is 13 times too large): the fastest mode that explicit RK4 must resolve
+// (|lambda| h < 2.785). The squarings stop at the first bound <= stiffness_enough (each one is
+// no larger than the one before: a caller that only needs to know whether rho is below a
+// threshold passes it). Products by A and B use A = [0 I; A_vq A_vv], B = [0; B_v] where f has
+// that second-order form (x = [q; v], qdot = v: the top rows are copies, half the work).
 // Units: t, h [s]; x, u as the dynamics. No allocation (workspace for (nx, nu)).
 #pragma once
 
@@ -39,14 +43,19 @@ struct IntervalWorkspace {
   Eigen::MatrixXd psi, bd_sub, bd_acc;
 };
 
-// |A^8|_1^(1/8) >= max |lambda_i(A)| (A square).
-double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w);
+// |A^k|_1^(1/k) >= max |lambda_i(A)| (A square), k = 2, 4, 8 in turn until it is <= enough
+// (0: all three).
+double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w, double enough = 0.0);
+
+// Whether the square A has the second-order form [0 I; * *] (blocks nx / 2; exact zeros, ones).
+bool isSecondOrder(const Eigen::MatrixXd& a);
 
 // Writes ad, bd and, when x_next is not null, F(x, u) into it. Returns false when the dynamics
 // fail or a result is not finite.
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
-                       ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness = nullptr);
+                       ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness = nullptr,
+                       double stiffness_enough = 0.0);
 
 }  // namespace aimpc::solver

@@ -45,10 +45,12 @@ struct SolverSettings {
   // max_integration_step) substeps (rk4.h); 0 = one step per interval.
   double max_integration_step = 0.0;
   Linearization linearization = Linearization::kExactRk4;  // interval_model.h
-  // SQP only (its intervals are integrated open loop, u held): the substeps of interval k from
-  // the stiffness of the last iteration's interval model, n_k = ceil(h_k rho_k / 2) (rho_k: the
-  // Gelfand bound of interval_model.h; RK4 is stable for |lambda| h < 2.785), kept within
-  // [1, ceil(h_k / max_integration_step)]; the first solve after a reset uses the upper limit.
+  // The substeps of interval k from the stiffness of the last iteration's interval model,
+  // n_k = ceil(h_k rho_k / 2) (rho_k: the Gelfand bound of interval_model.h; RK4 is stable for
+  // |lambda| h < 2.785), kept within [1, ceil(h_k / max_integration_step)]; the first solve after
+  // a reset uses the upper limit. Both solvers hold u over an interval (SLQ's feedback is
+  // evaluated at the interval's start node), so a substep integrates the open-loop f and its
+  // stability is that of df/dx alone.
   bool adaptive_substeps = false;
 };
 
@@ -68,7 +70,9 @@ inline bool succeeded(SolverStatus s) {
 struct SolverTimings {  // [us], summed over the iterations of one solve()
   // SLQ: the rollout of the current policy; SQP: 0 (the nodes are the decision variables).
   double rollout = 0;
-  double linearization = 0;  // interval models and cost quadratization (SQP: and the defects)
+  // interval models and cost quadratization (SQP: and the defects); SLQ with worker threads:
+  // those of the first iteration overlap the rollout, and this is the time after it
+  double linearization = 0;
   double backward_pass = 0;  // Riccati recursion (SQP: and the forward pass of the step)
   double line_search = 0;    // trial rollouts (SLQ) or trial node evaluations (SQP)
 };
@@ -121,6 +125,12 @@ class OcpSolver {
   // The interval models (a_, b_) and cost quadratizations (q_, qf_) at (x_, u_), in parallel;
   // x_next (N, may be null) receives F(x_k, u_k). False when a value is not finite.
   bool linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next);
+  // Interval k of linearize() at (x[k], u[k]) on worker w (a_[k], b_[k], q_[k]; stiffness_[k]
+  // when adaptive); false when a value is not finite. linearizeTerminal: qf_ at x_end.
+  bool linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
+                    const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
+                    Eigen::VectorXd* x_next);
+  bool linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Reference& ref);
   // Riccati recursion with the Levenberg-Marquardt schedule of the settings (riccati.h).
   RiccatiOutcome backward(const std::vector<Eigen::VectorXd>* defects, double& expected);
   // Steps 3-4 of an iteration, shared by the solvers: up to 8 attempts of `riccati()` (the

@@ -11,6 +11,8 @@
 //   5. stop on a relative cost change below the tolerance or the iteration limit.
 #pragma once
 
+#include <atomic>
+
 #include "aimpc/solver/ocp_solver.h"
 
 namespace aimpc::solver {
@@ -23,7 +25,16 @@ class SlqSolver final : public OcpSolver {
 
  private:
   // Rolls out u = u_k + alpha l_k + K_k (x - x_k) into (xt_, ut_); returns the cost or NaN.
-  double rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha);
+  // With `ready`, stores k + 1 into it (release) once xt_[k] and ut_[k] are final, and n_ at the
+  // end (also on failure).
+  double rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
+                 std::atomic<int>* ready = nullptr);
+  // rollout(x0, ref, 0) and the interval models and cost quadratization around (xt_, ut_)
+  // (linearized: all finite). With worker threads the workers take the intervals in order as
+  // the rollout releases them and the calling thread joins them when it is done; every interval
+  // is computed the same on any thread, so the result does not depend on the thread count.
+  double rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref, bool& linearized,
+                             SolverTimings& timings);
   std::vector<Eigen::VectorXd> xt_, ut_;
 };
 

@@ -30,6 +30,12 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   int threads() const { return threads_; }
+  // The pause of a spin-wait loop (x86 `pause`; nothing elsewhere).
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
   void run(int n, Task task, void* context, const double* weights = nullptr);
 
   template <class F>
@@ -39,7 +45,9 @@ class WorkerPool {
   }
 
   // The chunk boundaries of the last run (threads + 1 values), for tests.
-  const int* bounds() const { return bounds_; }
+  const int* bounds() const {
+    return bounds_;
+  }
 
  private:
   void workerLoop(int worker);

@@ -1,0 +1,136 @@
+// The kernels of one MPC update on the shipped ballbot planning model (16 states, 6 inputs), each
+// timed alone: forward dynamics (the rollouts' RK4 stages), its derivatives (the interval
+// models'), one interval model per linearization scheme, the cost quadratization of the robot
+// problem and the Riccati recursion over the shipped 40-interval grid. States are seeded random
+// (the same every run). `aimpc bench mpc` times the whole update in closed loop; this says where
+// its time goes.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "aimpc/model/forward_dynamics.h"
+#include "aimpc/ocp/robot_dynamics.h"
+#include "aimpc/ocp/robot_problem.h"
+#include "aimpc/sim/mujoco_handle.h"
+#include "aimpc/sim/robot_model_builder.h"
+#include "aimpc/solver/interval_model.h"
+#include "aimpc/solver/riccati.h"
+
+namespace {
+
+using namespace aimpc;
+
+struct Ballbot {
+  sim::MjModelPtr mj = sim::loadModel(sim::planningModelPath());
+  model::RobotModel robot = sim::buildRobotModel(mj.get());
+  Eigen::VectorXd x, u;
+  Ballbot() : x(robot.nx()), u(robot.nu()) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uni(-0.2, 0.2);
+    for (int i = 0; i < x.size(); ++i)
+      x[i] = uni(rng);
+    for (int i = 0; i < u.size(); ++i)
+      u[i] = 5.0 * uni(rng);
+  }
+};
+
+Ballbot& ballbot() {
+  static Ballbot b;
+  return b;
+}
+
+void forwardDynamics(benchmark::State& state) {
+  Ballbot& b = ballbot();
+  model::RobotData data(b.robot);
+  const int nv = b.robot.nv();
+  for (auto _ : state) {
+    model::forwardDynamics(b.robot, data, b.x.head(nv), b.x.tail(nv), b.u);
+    benchmark::DoNotOptimize(data.qdd.data());
+  }
+}
+BENCHMARK(forwardDynamics);
+
+void forwardDynamicsDerivatives(benchmark::State& state) {
+  Ballbot& b = ballbot();
+  model::RobotData data(b.robot);
+  Eigen::MatrixXd a(b.robot.nx(), b.robot.nx()), bm(b.robot.nx(), b.robot.nu());
+  for (auto _ : state) {
+    model::stateSpaceJacobians(b.robot, data, b.x, b.u, a, bm);
+    benchmark::DoNotOptimize(a.data());
+  }
+}
+BENCHMARK(forwardDynamicsDerivatives);
+
+// One interval of 0.03 s with range(1) RK4 substeps; range(0) the solver::Linearization.
+void intervalModel(benchmark::State& state) {
+  Ballbot& b = ballbot();
+  const ocp::RobotDynamics f(b.robot);
+  auto data = f.createData();
+  solver::IntervalWorkspace w(f.nx(), f.nu());
+  Eigen::MatrixXd ad(f.nx(), f.nx()), bd(f.nx(), f.nu());
+  const auto method = static_cast<solver::Linearization>(state.range(0));
+  const int substeps = static_cast<int>(state.range(1));
+  double stiffness = 0.0;
+  for (auto _ : state) {
+    solver::linearizeInterval(f, *data, method, 0.0, b.x, b.u, 0.03, substeps, w, nullptr, ad, bd,
+                              &stiffness, 2.0 / 0.03);
+    benchmark::DoNotOptimize(ad.data());
+  }
+}
+BENCHMARK(intervalModel)
+    ->ArgNames({"method", "substeps"})
+    ->Args({static_cast<int>(solver::Linearization::kExactRk4), 1})
+    ->Args({static_cast<int>(solver::Linearization::kExactRk4), 2})
+    ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 1})
+    ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 2});
+
+void runningQuadratic(benchmark::State& state) {
+  Ballbot& b = ballbot();
+  const auto problem = ocp::makeRobotProblem(b.robot, ocp::defaultRobotProblemSettings(b.robot));
+  ocp::ProblemData data = ocp::createProblemData(problem);
+  ocp::Reference ref(b.robot.nx(), b.robot.nu());
+  ref.setConstant(Eigen::VectorXd::Zero(b.robot.nx()), Eigen::VectorXd::Zero(b.robot.nu()));
+  ocp::QuadraticApproximation q(b.robot.nx(), b.robot.nu());
+  for (auto _ : state) {
+    ocp::runningQuadratic(problem, data, ref, 0.0, b.x, b.u, 0.03, q);
+    benchmark::DoNotOptimize(q.dxx.data());
+  }
+}
+BENCHMARK(runningQuadratic);
+
+// The backward pass over 40 intervals of the shipped sizes, at the interval models and cost
+// quadratization of one random state.
+void riccatiBackward(benchmark::State& state) {
+  Ballbot& b = ballbot();
+  const int nx = b.robot.nx(), nu = b.robot.nu(), n = 40;
+  const ocp::RobotDynamics f(b.robot);
+  auto data = f.createData();
+  solver::IntervalWorkspace w(nx, nu);
+  const auto problem = ocp::makeRobotProblem(b.robot, ocp::defaultRobotProblemSettings(b.robot));
+  ocp::ProblemData pdata = ocp::createProblemData(problem);
+  ocp::Reference ref(nx, nu);
+  ref.setConstant(Eigen::VectorXd::Zero(nx), Eigen::VectorXd::Zero(nu));
+  std::vector<Eigen::MatrixXd> a(n, Eigen::MatrixXd(nx, nx)), bm(n, Eigen::MatrixXd(nx, nu));
+  std::vector<ocp::QuadraticApproximation> q(n, ocp::QuadraticApproximation(nx, nu));
+  ocp::QuadraticApproximation qf(nx, nu);
+  for (int k = 0; k < n; ++k) {
+    solver::linearizeInterval(f, *data, solver::Linearization::kExactRk4, 0.0, b.x, b.u, 0.0375, 1,
+                              w, nullptr, a[k], bm[k]);
+    ocp::runningQuadratic(problem, pdata, ref, 0.0, b.x, b.u, 0.0375, q[k]);
+  }
+  ocp::terminalQuadratic(problem, pdata, ref, 0.0, b.x, qf);
+  solver::RiccatiRecursion riccati(nx, nu);
+  std::vector<Eigen::VectorXd> l(n, Eigen::VectorXd(nu));
+  std::vector<Eigen::MatrixXd> k(n, Eigen::MatrixXd(nu, nx));
+  const solver::Regularization reg{1e-8, 1e8, 10.0};
+  for (auto _ : state) {
+    double mu = 1e-6, expected = 0.0;
+    riccati.backward(a, bm, q, qf, nullptr, reg, mu, l, k, expected);
+    benchmark::DoNotOptimize(k[0].data());
+  }
+}
+BENCHMARK(riccatiBackward);
+
+}  // namespace
+
+BENCHMARK_MAIN();
