@@ -30,13 +30,9 @@ Jacobians model(const ocp::Dynamics& f, Linearization method, const Eigen::Vecto
   return j;
 }
 
-TEST(IntervalModel, NodeRk4IsExactForLinearDynamics) {
-  Eigen::MatrixXd a(3, 3), b(3, 2);
-  a << -2, 1, 0, 0.5, -1, 3, -1, 0, -4;
-  b << 1, 0, 0, 1, 0.5, -0.5;
-  const LinearDynamics f(a, b);
-  const Eigen::Vector3d x(0.3, -0.2, 0.1);
-  const Eigen::Vector2d u(0.5, -1.0);
+// kNodeRk4 against kExactRk4 on linear dynamics, with 1 and 3 substeps of an interval of 0.2 s.
+void expectNodeRk4IsExact(const ocp::Dynamics& f, const Eigen::VectorXd& x,
+                          const Eigen::VectorXd& u) {
   for (int substeps : {1, 3}) {
     const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.2, substeps);
     const Jacobians node = model(f, Linearization::kNodeRk4, x, u, 0.2, substeps);
@@ -44,6 +40,16 @@ TEST(IntervalModel, NodeRk4IsExactForLinearDynamics) {
     EXPECT_LT((node.bd - exact.bd).cwiseAbs().maxCoeff(), 1e-13) << substeps;
     EXPECT_EQ(node.end, exact.end) << substeps;
   }
+}
+
+TEST(IntervalModel, NodeRk4IsExactForLinearDynamics) {
+  Eigen::MatrixXd a(3, 3), b(3, 2);
+  a << -2, 1, 0, 0.5, -1, 3, -1, 0, -4;
+  b << 1, 0, 0, 1, 0.5, -0.5;
+  const LinearDynamics f(a, b);
+  const Eigen::Vector3d x(0.3, -0.2, 0.1);
+  const Eigen::Vector2d u(0.5, -1.0);
+  expectNodeRk4IsExact(f, x, u);
 }
 
 // The second-order form x = [q; v], qdot = v (A = [0 I; K D], B = [0; B_v]) takes the blocked
@@ -64,13 +70,7 @@ TEST(IntervalModel, NodeRk4IsExactForSecondOrderLinearDynamics) {
   const LinearDynamics f(a, b);
   const Eigen::Vector4d x(0.3, -0.2, 0.1, 0.5);
   const Eigen::Vector2d u(0.5, -1.0);
-  for (int substeps : {1, 3}) {
-    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.2, substeps);
-    const Jacobians node = model(f, Linearization::kNodeRk4, x, u, 0.2, substeps);
-    EXPECT_LT((node.ad - exact.ad).cwiseAbs().maxCoeff(), 1e-13) << substeps;
-    EXPECT_LT((node.bd - exact.bd).cwiseAbs().maxCoeff(), 1e-13) << substeps;
-    EXPECT_EQ(node.end, exact.end) << substeps;
-  }
+  expectNodeRk4IsExact(f, x, u);
 }
 
 TEST(IntervalModel, NodeRk4IsSecondOrderOnANonlinearPendulum) {
