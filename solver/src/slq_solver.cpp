@@ -16,7 +16,7 @@ SlqSolver::SlqSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
     : OcpSolver(problem, std::move(grid), settings), xt_(x_), ut_(u_) {}
 
 double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
-                          std::atomic<int>* ready) {
+                          std::atomic<int>* ready, bool* modeled) {
   Worker& w = *workers_[0];
   xt_[0] = x0;
   double cost = 0.0;
@@ -27,19 +27,30 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
     ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
     if (ready) ready->store(k + 1, std::memory_order_release);  // (xt_[k], ut_[k]) are final
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
-    if (!rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k], grid_.steps[k],
-                      substeps_[k], w.interval.rk4, xt_[k + 1]))
+    if (modeled ? !linearizeOne(w, k, xt_, ut_, ref, &xt_[k + 1])
+                : !rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k],
+                                grid_.steps[k], substeps_[k], w.interval.rk4, xt_[k + 1]))
       break;
   }
   if (ready) ready->store(n_, std::memory_order_release);  // on failure too: nobody waits on
   if (k < n_) return kNaN;
   cost += ocp::terminalCost(problem_, w.data, ref, t_[n_], xt_[n_]);
+  if (modeled) *modeled = linearizeTerminal(xt_[n_], ref);
   return std::isfinite(cost) ? cost : kNaN;
 }
 
 double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref,
                                       bool& linearized, SolverTimings& timings) {
   const auto start = std::chrono::steady_clock::now();
+  if (pool_.threads() == 1 && settings_.linearization == Linearization::kExactRk4) {
+    // the exact RK4 Jacobians come with the end state (the same as the rollout's: a Dynamics'
+    // linearize() gives flow()'s xdot): one pass
+    linearized = false;
+    const double cost = rollout(x0, ref, 0.0, nullptr, &linearized);
+    linearized = linearized && std::isfinite(cost);
+    timings.linearization += microsecondsSince(start);
+    return cost;
+  }
   std::atomic<int> ready{0}, next{0};
   double cost = kNaN, rollout_us = 0.0;
   for (auto& w : workers_)

@@ -1,9 +1,11 @@
 // The environment-augmented MPC model as an OCP Dynamics: Jacobians equal finite differences of
-// its flow on the shipped planning model; parameters are projected and rate-limited, visibly.
+// its flow on the shipped planning model, its xdot is the flow's; parameters are projected and
+// rate-limited, visibly.
 #include "aimpc/ocp/robot_environment_dynamics.h"
 
 #include <gtest/gtest.h>
 
+#include "aimpc/ocp/robot_dynamics.h"
 #include "ballbot_fixture.h"
 #include "finite_difference.h"
 
@@ -52,6 +54,31 @@ TEST(RobotEnvironmentDynamics, JacobiansMatchFiniteDifferencesOnTheBallbot) {
     };
     EXPECT_LT(testing::relativeError(a, testing::centralDifference(fx, x)), 1e-6) << s;
     EXPECT_LT(testing::relativeError(b, testing::centralDifference(fu, u)), 1e-6) << s;
+  }
+}
+
+// The Dynamics contract the one-thread SLQ rollout relies on: linearize() gives flow()'s xdot bit
+// for bit, for the robot alone and with the environment.
+TEST(RobotEnvironmentDynamics, LinearizeGivesTheFlowBitForBit) {
+  testing::PlanningModel p;
+  RobotEnvironmentDynamics env(p.robot, "grasp");
+  env.setParameters(door(), 0.0);
+  const RobotDynamics robot(p.robot);
+  testing::RandomState rs(11);
+  const int nx = env.nx(), nu = env.nu();
+  Eigen::MatrixXd a(nx, nx), b(nx, nu);
+  Eigen::VectorXd from_flow(nx), from_linearize(nx);
+  for (const Dynamics* f :
+       {static_cast<const Dynamics*>(&robot), static_cast<const Dynamics*>(&env)}) {
+    auto data = f->createData();
+    for (int s = 0; s < 50; ++s) {
+      Eigen::VectorXd x(nx);
+      x << rs.q(p.robot), rs.v(p.robot);
+      const Eigen::VectorXd u = rs.u(p.robot);
+      ASSERT_TRUE(f->flow(*data, 0.0, x, u, from_flow));
+      ASSERT_TRUE(f->linearize(*data, 0.0, x, u, from_linearize, a, b));
+      EXPECT_EQ(from_flow, from_linearize) << s;
+    }
   }
 }
 

@@ -25,7 +25,8 @@ class Dynamics {
   // xdot = f(t, x, u).
   virtual bool flow(DynamicsData& data, double t, ConstVectorRef x, ConstVectorRef u,
                     VectorRef xdot) const = 0;
-  // xdot and A = df/dx (nx x nx), B = df/du (nx x nu).
+  // xdot and A = df/dx (nx x nx), B = df/du (nx x nu). xdot must be flow()'s, bit for bit (the
+  // SLQ rollout on one thread takes its states from the interval models' RK4 stages).
   virtual bool linearize(DynamicsData& data, double t, ConstVectorRef x, ConstVectorRef u,
                          VectorRef xdot, MatrixRef a, MatrixRef b) const = 0;
 };

@@ -26,13 +26,15 @@ class SlqSolver final : public OcpSolver {
  private:
   // Rolls out u = u_k + alpha l_k + K_k (x - x_k) into (xt_, ut_); returns the cost or NaN.
   // With `ready`, stores k + 1 into it (release) once xt_[k] and ut_[k] are final, and n_ at the
-  // end (also on failure).
+  // end (also on failure). With `modeled`, each step is linearizeOne()'s with the end state (exact
+  // RK4: the same end state) and *modeled says whether all interval models were finite.
   double rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
-                 std::atomic<int>* ready = nullptr);
+                 std::atomic<int>* ready = nullptr, bool* modeled = nullptr);
   // rollout(x0, ref, 0) and the interval models and cost quadratization around (xt_, ut_)
   // (linearized: all finite). With worker threads the workers take the intervals in order as
-  // the rollout releases them and the calling thread joins them when it is done; every interval
-  // is computed the same on any thread, so the result does not depend on the thread count.
+  // the rollout releases them and the calling thread joins them when it is done; on one thread
+  // with exact_rk4 the rollout's steps are the interval models' own. Every interval is computed
+  // the same on any thread, so the result does not depend on the thread count.
   double rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref, bool& linearized,
                              SolverTimings& timings);
   std::vector<Eigen::VectorXd> xt_, ut_;
