@@ -14,7 +14,8 @@ grid:
                              # |l| h < 2.785
   adaptive_substeps: true    # the substeps of each interval from the stiffness of its last
                              # interval model (the fastest mode |l| <= |A^k|^(1/k) of df/dx,
-                             # k = 2, 4, 8: ceil(h |l| / 2)), at most those of
+                             # k = 2, 4, 8: ceil(h |l|), |l| h <= 1 per substep: RK4 within 2 %
+                             # of e^(l h) on that mode), at most those of
                              # max_integration_step (the limit after a reset); optional key,
                              # default false (docs/results.md: MPC update time)
 iterations_per_update: 1     # solver iterations per MPC update, in [1, 1000] (the paper: 1)

@@ -418,7 +418,7 @@ namespace {
 
 // Adaptive substeps, with both solvers (each holds u over an interval, so a substep integrates
 // the open-loop f): on the stiff mode of SubstepsMakeTheRolloutFollowAStiffMode (lambda = -65
-// 1/s) an interval h gets ceil(h rho / 2) substeps with rho the Gelfand bound, just above 65,
+// 1/s) an interval h gets ceil(h rho) substeps with rho the Gelfand bound, just above 65,
 // at most ceil(h / max_integration_step); the states still follow the closed form. On the
 // pendulum (|lambda| about 3 1/s) every interval gets one.
 class AdaptiveSubsteps : public ::testing::TestWithParam<Algorithm> {};
@@ -449,7 +449,7 @@ TEST_P(AdaptiveSubsteps, FollowTheFastestMode) {
   }
   int fewer = 0;
   for (int k = 0; k < grid.intervals(); ++k) {
-    const int n = solver->substeps()[k], lo = static_cast<int>(std::ceil(grid.steps[k] * 65 / 2));
+    const int n = solver->substeps()[k], lo = static_cast<int>(std::ceil(grid.steps[k] * 65));
     EXPECT_GE(n, std::min(lo, rk4Substeps(grid.steps[k], 0.005))) << "interval " << k;
     EXPECT_LE(n, std::min(lo + 1, rk4Substeps(grid.steps[k], 0.005))) << "interval " << k;
     fewer += n < rk4Substeps(grid.steps[k], 0.005);
