@@ -91,7 +91,7 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     if (!ad.allFinite() || !bd.allFinite()) return false;
     return !x_next || rk4Integrate(f, data, t, x, u, h, substeps, w.rk4, *x_next);
   }
-  if (method == Linearization::kExactRk4 || substeps <= 1) {
+  if (exactRk4Jacobians(method, substeps)) {
     Eigen::VectorXd& end = x_next ? *x_next : w.xdot;
     if (!rk4IntegrateDerivatives(f, data, t, x, u, h, substeps, w.rk4, end, ad, bd)) return false;
     if (stiffness)

@@ -85,17 +85,13 @@ void OcpSolver::reset() {
 
 void OcpSolver::adaptSubsteps(bool from_stiffness) {
   for (int k = 0; k < n_; ++k) {
-    int n = max_substeps_[k];
-    if (from_stiffness) {
-      const double wanted = std::ceil(grid_.steps[k] * stiffness_[k]);
-      n = std::isfinite(wanted) ? std::clamp(static_cast<int>(std::min(wanted, 1e6)), 1, n) : n;
-    }
+    const int n = from_stiffness
+                      ? substepsForStiffness(stiffness_[k], grid_.steps[k], max_substeps_[k])
+                      : max_substeps_[k];
     substeps_[k] = n;
     substep_weights_[k] = n;
     // dynamics derivative evaluations of the interval model
-    const bool exact = settings_.linearization == Linearization::kExactRk4 ||
-                       (settings_.linearization == Linearization::kNodeExponential && n == 1);
-    weights_[k] = exact ? 4.0 * n : 1.5 + n;
+    weights_[k] = exactRk4Jacobians(settings_.linearization, n) ? 4.0 * n : 1.5 + n;
   }
 }
 
@@ -156,7 +152,7 @@ bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd
       *problem_.dynamics, *w.data.dynamics, settings_.linearization, t_[k], x[k], u[k],
       grid_.steps[k], substeps_[k], w.interval, x_next, a_[k], b_[k],
       settings_.adaptive_substeps && max_substeps_[k] > 1 ? &stiffness_[k] : nullptr,
-      1.0 / grid_.steps[k]);
+      oneSubstepStiffness(grid_.steps[k]));
   ocp::runningQuadratic(problem_, w.data, ref, t_[k], x[k], u[k], grid_.steps[k], q_[k]);
   return good && std::isfinite(q_[k].value) && q_[k].dx.allFinite() && q_[k].du.allFinite() &&
          q_[k].dxx.allFinite() && q_[k].duu.allFinite();

@@ -37,7 +37,7 @@ TEST(BallbotInterval, AdaptiveSubstepsKeepTheTailIntervalAccurate) {
     const double rho = spectralRadiusBound(a, w);
     EXPECT_GE(rho, radius) << s;
     EXPECT_LT(rho, 2.0 * radius) << s;
-    const int n = std::max(1, static_cast<int>(std::ceil(h * rho)));
+    const int n = substepsForStiffness(rho, h, 512);
     EXPECT_EQ(n, 1) << s;  // the ballbot's modes are slow: about 12 1/s here
     Eigen::VectorXd end(nx), ref_end(nx);
     Eigen::MatrixXd ad(nx, nx), bd(nx, nu), ref_ad(nx, nx), ref_bd(nx, nu);

@@ -26,6 +26,9 @@
 // Units: t, h [s]; x, u as the dynamics. No allocation (workspace for (nx, nu)).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "aimpc/solver/rk4.h"
 #include "aimpc/solver/zoh_discretization.h"
 
@@ -49,6 +52,27 @@ double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w, doubl
 
 // Whether the square A has the second-order form [0 I; * *] (blocks nx / 2; exact zeros, ones).
 bool isSecondOrder(const Eigen::MatrixXd& a);
+
+// Whether `method` takes the exact Jacobians of composite RK4 on an interval of `substeps`
+// substeps (kExactRk4 always, kNodeExponential on one-substep intervals), rather than one
+// linearization at the start node.
+inline bool exactRk4Jacobians(Linearization method, int substeps) {
+  return method == Linearization::kExactRk4 ||
+         (method == Linearization::kNodeExponential && substeps <= 1);
+}
+
+// The RK4 substeps an interval h [s] needs for its fastest mode rho [1/s]: |lambda| h <= 1 per
+// substep (RK4's amplification of that mode within 2 % of e^{lambda h}; at 2 it is stable but
+// 2.5 times too large), ceil(h rho) in [1, max_substeps]; max_substeps for a non-finite rho.
+// A stiffness bound needs squaring only until it is <= 1 / h: then one substep does.
+inline int substepsForStiffness(double rho, double h, int max_substeps) {
+  const double wanted = std::ceil(h * rho);
+  if (!std::isfinite(wanted)) return max_substeps;
+  return std::clamp(static_cast<int>(std::min(wanted, 1e6)), 1, max_substeps);
+}
+inline double oneSubstepStiffness(double h) {
+  return 1.0 / h;
+}
 
 // Writes ad, bd and, when x_next is not null, F(x, u) into it. Returns false when the dynamics
 // fail or a result is not finite.

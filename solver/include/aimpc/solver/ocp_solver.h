@@ -46,10 +46,9 @@ struct SolverSettings {
   double max_integration_step = 0.0;
   Linearization linearization = Linearization::kExactRk4;  // interval_model.h
   // The substeps of interval k from the stiffness of the last iteration's interval model,
-  // n_k = ceil(h_k rho_k) (rho_k: the Gelfand bound of interval_model.h; |lambda| h <= 1 keeps
-  // RK4's amplification of the fastest mode within 2 % of e^{lambda h}; |lambda| h = 2 would be
-  // stable but 2.5 times too large), kept within [1, ceil(h_k / max_integration_step)]; the first
-  // solve after a reset uses the upper limit. Both solvers hold u over an interval (SLQ's feedback
+  // n_k = ceil(h_k rho_k) (rho_k: the Gelfand bound; substepsForStiffness of interval_model.h),
+  // kept within [1, ceil(h_k / max_integration_step)]; the first solve after a reset uses the
+  // upper limit. Both solvers hold u over an interval (SLQ's feedback
   // is evaluated at the interval's start node), so a substep integrates the open-loop f and its
   // stability is that of df/dx alone.
   bool adaptive_substeps = false;
