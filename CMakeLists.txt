@@ -17,6 +17,13 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(AIMPC_BUILD_TESTS "Build the unit tests" ON)
 option(AIMPC_WERROR "Treat warnings as errors" OFF)
 option(AIMPC_BUILD_BENCHMARKS "Build the Google Benchmark of the MPC kernels (benchmarks/)" ON)
+# -march=native: the SIMD width and FMA of the CPU that builds (the MPC update about 15 % faster
+# with AVX2 and FMA than with the baseline x86-64 SSE2). AVX-512 stays off (-mno-avx512f): g++
+# 12's AVX-512 intrinsics raise false -Wmaybe-uninitialized warnings in Eigen, and on 16 x 16
+# matrices it is not faster. Public: the headers hold fixed-size Eigen members whose alignment
+# depends on it, so every consumer (tests, the app, find_package users) compiles with the same
+# flags. Turn off for a binary that must run on other CPUs.
+option(AIMPC_NATIVE_ARCH "Compile for the building machine's CPU (-march=native)" ON)
 # Shared by default: the data (models, config, scripts) is found at run time next to the library
 # file (sim::findDataDirectory, dladdr); a static build falls back to the executable's folder.
 option(BUILD_SHARED_LIBS "Build the aimpc libraries as shared libraries" ON)
@@ -39,6 +46,19 @@ if(AIMPC_WERROR)
   add_compile_options(-Werror)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(AIMPC_NATIVE_ARCH)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-march=native -mno-avx512f" AIMPC_HAS_MARCH_NATIVE)
+  if(NOT AIMPC_HAS_MARCH_NATIVE)
+    message(WARNING "AIMPC_NATIVE_ARCH: the compiler does not take -march=native; building for "
+                    "its default CPU")
+    set(AIMPC_NATIVE_ARCH OFF)
+  elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # g++ 12 takes Eigen's 256-bit loads of 2- and 3-vectors (guarded by size checks it does not
+    # follow) for out-of-bounds reads: false -Warray-bounds warnings under AVX
+    add_compile_options(-Wno-array-bounds)
+  endif()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(mujoco REQUIRED)
@@ -115,6 +135,9 @@ foreach(module ${AIMPC_MODULES})
     INSTALL_RPATH "$ORIGIN")
   # The public headers need C++20; consumers get it from the targets.
   target_compile_features(${t} INTERFACE cxx_std_20)
+  if(AIMPC_NATIVE_ARCH)
+    target_compile_options(${t} PUBLIC -march=native -mno-avx512f)
+  endif()
   get_target_property(module_dir ${t} SOURCE_DIR)
   install(DIRECTORY ${module_dir}/include/ DESTINATION ${AIMPC_INSTALL_INCLUDEDIR})
   list(APPEND _aimpc_targets ${t})

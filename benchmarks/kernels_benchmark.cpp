@@ -82,7 +82,9 @@ BENCHMARK(intervalModel)
     ->Args({static_cast<int>(solver::Linearization::kExactRk4), 1})
     ->Args({static_cast<int>(solver::Linearization::kExactRk4), 2})
     ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 1})
-    ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 2});
+    ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 2})
+    ->Args({static_cast<int>(solver::Linearization::kMidpointRk4), 1})
+    ->Args({static_cast<int>(solver::Linearization::kMidpointRk4), 2});
 
 void runningQuadratic(benchmark::State& state) {
   Ballbot& b = ballbot();

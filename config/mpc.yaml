@@ -26,15 +26,18 @@ solver:
                              # default slq
   threads: 1                 # worker threads for the interval models (and the SQP's line-search
                              # evaluations), in [1, 64] (1 = none)
-  linearization: exact_rk4   # LQ model of an interval (solver/interval_model.h): exact_rk4 (the
+  linearization: midpoint_rk4 # LQ model of an interval (solver/interval_model.h): midpoint_rk4
+                             # (one dynamics derivative per interval, at its midpoint on the RK4
+                             # trajectory, and the Jacobians of RK4 on that linear system: exact
+                             # for linear dynamics, O(h^3) otherwise; where that Jacobian is stiff
+                             # for a substep, rho h_substep > 0.5, the exact ones), exact_rk4 (the
                              # Jacobians of the composite RK4 step, 4 dynamics derivatives per
                              # substep), node_exponential (on the substepped tail intervals one
                              # linearization at the interval's start, e^{A h}; the one-substep
-                             # front stays exact) or node_rk4 (on every interval one
-                             # linearization at its start and the Jacobians of RK4 on that linear
-                             # system: exact for linear dynamics, O(h^2) otherwise); the end state
-                             # is composite RK4 of the nonlinear dynamics with all three;
-                             # optional key, default exact_rk4 (docs/results.md: MPC update time)
+                             # front stays exact) or node_rk4 (as midpoint_rk4 but at the start
+                             # node: O(h^2)); the end state is composite RK4 of the nonlinear
+                             # dynamics with all four; optional key, default exact_rk4
+                             # (docs/results.md: MPC update time)
   relative_cost_tolerance: 1.0e-3   # [-] stop when |dJ| / |J| falls below this, in (0, 1]
   line_search:               # alpha = 1, step_factor, step_factor^2, ... >= min_step: at most
                              # 30 rollouts

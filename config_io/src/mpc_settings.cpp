@@ -55,12 +55,13 @@ mpc::MpcSettings readMpcSettings(const YamlNode& node) {
                            ? solver::Algorithm::kSqp
                            : solver::Algorithm::kSlq;
   s.solver.threads = solver.integer("threads", 1, 64);
-  const std::string linearization =
-      solver.choiceOr("linearization", "exact_rk4", {"exact_rk4", "node_exponential", "node_rk4"});
+  const std::string linearization = solver.choiceOr(
+      "linearization", "exact_rk4", {"exact_rk4", "node_exponential", "node_rk4", "midpoint_rk4"});
   s.solver.linearization = linearization == "node_exponential"
                                ? solver::Linearization::kNodeExponential
-                           : linearization == "node_rk4" ? solver::Linearization::kNodeRk4
-                                                         : solver::Linearization::kExactRk4;
+                           : linearization == "node_rk4"     ? solver::Linearization::kNodeRk4
+                           : linearization == "midpoint_rk4" ? solver::Linearization::kMidpointRk4
+                                                             : solver::Linearization::kExactRk4;
   s.solver.relative_cost_tolerance =
       solver.number("relative_cost_tolerance", Range{0.0, 1.0, false, true});
   const YamlNode ls = solver.child("line_search");

@@ -54,6 +54,38 @@ bool isSecondOrder(const Eigen::MatrixXd& a) {
   return (a.topLeftCorner(nv, nv).array() == 0.0).all() && a.topRightCorner(nv, nv).isIdentity(0.0);
 }
 
+bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c, double h,
+                          int substeps, IntervalWorkspace& w, ocp::MatrixRef ad,
+                          ocp::MatrixRef bd) {
+  const int n = std::max(1, substeps);
+  const double hs = h / n;
+  const Eigen::Index nv = a_c.rows() / 2;
+  const bool second_order = isSecondOrder(a_c) && (b_c.topRows(nv).array() == 0.0).all();
+  // p4 = X / 4 + I, p2 = X / 3 p4 + I, psi = X / 2 p2 + I, phi = X psi + I (into ad)
+  w.p4 = (hs / 4.0) * a_c;
+  w.p4.diagonal().array() += 1.0;
+  scaledJacobianProduct(hs / 3.0, a_c, w.p4, second_order, w.p2);
+  w.p2.diagonal().array() += 1.0;
+  scaledJacobianProduct(hs / 2.0, a_c, w.p2, second_order, w.psi);
+  w.psi.diagonal().array() += 1.0;
+  if (second_order) {  // Gamma = hs psi B, B = [0; B_v]
+    w.bd_sub.noalias() = hs * w.psi.rightCols(nv) * b_c.bottomRows(nv);
+  } else {
+    w.bd_sub.noalias() = hs * w.psi * b_c;
+  }
+  scaledJacobianProduct(hs, a_c, w.psi, second_order, w.p4);  // Phi - I
+  w.p4.diagonal().array() += 1.0;
+  ad = w.p4;
+  bd = w.bd_sub;
+  for (int i = 1; i < n; ++i) {  // bd <- Phi bd + Gamma, ad <- Phi ad
+    w.bd_acc.noalias() = w.p4 * bd;
+    bd = w.bd_acc + w.bd_sub;
+    w.p2.noalias() = w.p4 * ad;
+    ad = w.p2;
+  }
+  return ad.allFinite() && bd.allFinite();
+}
+
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
@@ -62,34 +94,23 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
   if (method == Linearization::kNodeRk4) {
     if (!f.linearize(data, t, x, u, w.xdot, w.a_c, w.b_c)) return false;
     if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w, stiffness_enough);
-    const int n = std::max(1, substeps);
-    const double hs = h / n;
-    const Eigen::Index nv = w.a_c.rows() / 2;
-    const bool second_order = isSecondOrder(w.a_c) && (w.b_c.topRows(nv).array() == 0.0).all();
-    // p4 = X / 4 + I, p2 = X / 3 p4 + I, psi = X / 2 p2 + I, phi = X psi + I (into ad)
-    w.p4 = (hs / 4.0) * w.a_c;
-    w.p4.diagonal().array() += 1.0;
-    scaledJacobianProduct(hs / 3.0, w.a_c, w.p4, second_order, w.p2);
-    w.p2.diagonal().array() += 1.0;
-    scaledJacobianProduct(hs / 2.0, w.a_c, w.p2, second_order, w.psi);
-    w.psi.diagonal().array() += 1.0;
-    if (second_order) {  // Gamma = hs psi B, B = [0; B_v]
-      w.bd_sub.noalias() = hs * w.psi.rightCols(nv) * w.b_c.bottomRows(nv);
-    } else {
-      w.bd_sub.noalias() = hs * w.psi * w.b_c;
-    }
-    scaledJacobianProduct(hs, w.a_c, w.psi, second_order, w.p4);  // Phi - I
-    w.p4.diagonal().array() += 1.0;
-    ad = w.p4;
-    bd = w.bd_sub;
-    for (int i = 1; i < n; ++i) {  // bd <- Phi bd + Gamma, ad <- Phi ad
-      w.bd_acc.noalias() = w.p4 * bd;
-      bd = w.bd_acc + w.bd_sub;
-      w.p2.noalias() = w.p4 * ad;
-      ad = w.p2;
-    }
-    if (!ad.allFinite() || !bd.allFinite()) return false;
+    if (!rk4JacobiansOfLinear(w.a_c, w.b_c, h, substeps, w, ad, bd)) return false;
     return !x_next || rk4Integrate(f, data, t, x, u, h, substeps, w.rk4, *x_next);
+  }
+  if (method == Linearization::kMidpointRk4) {
+    if (!rk4IntegrateLinearizingMidpoint(f, data, t, x, u, h, substeps, w.rk4, x_next, w.a_c,
+                                         w.b_c))
+      return false;
+    // stiff for its substeps: the exact Jacobians instead (the bound squares only until it
+    // decides both this and the caller's question)
+    const double hs = h / std::max(1, substeps);
+    const double limit = kMidpointStiffness / hs;
+    const double rho = spectralRadiusBound(
+        w.a_c, w, stiffness ? std::min(limit, std::max(stiffness_enough, 0.0)) : limit);
+    if (stiffness) *stiffness = rho;
+    if (rho <= limit) return rk4JacobiansOfLinear(w.a_c, w.b_c, h, substeps, w, ad, bd);
+    Eigen::VectorXd& end = x_next ? *x_next : w.xdot;
+    return rk4IntegrateDerivatives(f, data, t, x, u, h, substeps, w.rk4, end, ad, bd);
   }
   if (exactRk4Jacobians(method, substeps)) {
     Eigen::VectorXd& end = x_next ? *x_next : w.xdot;

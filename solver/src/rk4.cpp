@@ -1,5 +1,6 @@
 #include "aimpc/solver/rk4.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aimpc::solver {
@@ -85,6 +86,37 @@ bool rk4Integrate(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp
     w.x_sub = x_next;
   }
   return true;
+}
+
+bool rk4IntegrateLinearizingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                                     ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
+                                     int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
+                                     ocp::MatrixRef a, ocp::MatrixRef b) {
+  const int n = std::max(1, substeps);
+  const double hs = h / n;
+  const int mid = n / 2, mid_stage = n % 2 == 0 ? 1 : 2;
+  // stage s of substep i: linearize at the midpoint, flow elsewhere
+  const auto eval = [&](int i, int stage, double ts, const Eigen::VectorXd& xs,
+                        Eigen::VectorXd& k) {
+    return i == mid && stage == mid_stage ? f.linearize(data, ts, xs, u, k, a, b)
+                                          : f.flow(data, ts, xs, u, k);
+  };
+  w.x_sub = x;
+  for (int i = 0; i < n; ++i) {
+    const double ti = t + i * hs;
+    if (!eval(i, 1, ti, w.x_sub, w.k1)) return false;
+    w.xs = w.x_sub + 0.5 * hs * w.k1;
+    if (!eval(i, 2, ti + 0.5 * hs, w.xs, w.k2)) return false;
+    if (!x_next && i == mid) return a.allFinite() && b.allFinite();
+    w.xs = w.x_sub + 0.5 * hs * w.k2;
+    if (!f.flow(data, ti + 0.5 * hs, w.xs, u, w.k3)) return false;
+    w.xs = w.x_sub + hs * w.k3;
+    if (!f.flow(data, ti + hs, w.xs, u, w.k4)) return false;
+    w.x_sub = w.x_sub + (hs / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
+    if (!w.x_sub.allFinite()) return false;
+  }
+  *x_next = w.x_sub;
+  return a.allFinite() && b.allFinite();
 }
 
 bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,

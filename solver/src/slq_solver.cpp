@@ -42,8 +42,8 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
 double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref,
                                       bool& linearized, SolverTimings& timings) {
   const auto start = std::chrono::steady_clock::now();
-  if (pool_.threads() == 1 && settings_.linearization == Linearization::kExactRk4) {
-    // the exact RK4 Jacobians come with the end state (the same as the rollout's: a Dynamics'
+  if (pool_.threads() == 1) {
+    // the interval models come with the end state (the same as the rollout's: a Dynamics'
     // linearize() gives flow()'s xdot): one pass
     linearized = false;
     const double cost = rollout(x0, ref, 0.0, nullptr, &linearized);

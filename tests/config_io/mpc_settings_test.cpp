@@ -73,6 +73,9 @@ TEST(MpcSettings, AlgorithmSelectsTheSolver) {
   node.replace(node.find("threads: 1"), 10, "threads: 1\n  linearization: node_rk4");
   EXPECT_EQ(readMpcSettings(loadYamlString(node, "mpc.yaml").root()).solver.linearization,
             solver::Linearization::kNodeRk4);
+  node.replace(node.find("node_rk4"), 8, "midpoint_rk4");
+  EXPECT_EQ(readMpcSettings(loadYamlString(node, "mpc.yaml").root()).solver.linearization,
+            solver::Linearization::kMidpointRk4);
   const std::string slq = s;
   s.replace(s.find("threads: 1"), 10, "threads: 1\n  algorithm: sqp");
   EXPECT_EQ(readMpcSettings(loadYamlString(s, "mpc.yaml").root()).solver.algorithm,

@@ -59,5 +59,56 @@ TEST(BallbotInterval, AdaptiveSubstepsKeepTheTailIntervalAccurate) {
               worst_jacobian[1]);
 }
 
+// The one-derivative interval models against the exact RK4 Jacobians of the same interval, at
+// the same (hard-accelerating: |A| up to 800 1/s) states: on the first interval of the shipped
+// grid (20 ms) the midpoint linearization is several times closer than the start node's in ad,
+// closer in bd, and gives the same end state; on the last (63 ms) these states are stiff for
+// one linearization (rho h > kMidpointStiffness) and kMidpointRk4 takes the exact Jacobians.
+TEST(BallbotInterval, MidpointLinearizationIsCloserThanTheStartNodes) {
+  testing::PlanningModel pm;
+  const ocp::RobotDynamics f(pm.robot);
+  auto data = f.createData();
+  const int nx = f.nx(), nu = f.nu();
+  IntervalWorkspace w(nx, nu);
+  testing::RandomState rs(22);
+  for (double h : {0.02, 0.0628}) {
+    double mid_a = 0.0, mid_b = 0.0, node_a = 0.0, node_b = 0.0;
+    const auto relative = [](const Eigen::MatrixXd& m, const Eigen::MatrixXd& ref) {
+      return (m - ref).norm() / ref.norm();
+    };
+    for (int s = 0; s < 20; ++s) {
+      Eigen::VectorXd x(nx);
+      x << 0.25 * rs.q(pm.robot), 0.25 * rs.v(pm.robot);
+      const Eigen::VectorXd u = 0.1 * rs.u(pm.robot);
+      Eigen::VectorXd end(nx), mid_end(nx);
+      Eigen::MatrixXd exact_ad(nx, nx), exact_bd(nx, nu), ad(nx, nx), bd(nx, nu);
+      ASSERT_TRUE(linearizeInterval(f, *data, Linearization::kExactRk4, 0.0, x, u, h, 1, w, &end,
+                                    exact_ad, exact_bd));
+      ASSERT_TRUE(linearizeInterval(f, *data, Linearization::kMidpointRk4, 0.0, x, u, h, 1, w,
+                                    &mid_end, ad, bd));
+      EXPECT_EQ(mid_end, end) << s;
+      mid_a = std::max(mid_a, relative(ad, exact_ad));
+      mid_b = std::max(mid_b, relative(bd, exact_bd));
+      ASSERT_TRUE(
+          linearizeInterval(f, *data, Linearization::kNodeRk4, 0.0, x, u, h, 1, w, &end, ad, bd));
+      node_a = std::max(node_a, relative(ad, exact_ad));
+      node_b = std::max(node_b, relative(bd, exact_bd));
+    }
+    std::printf(
+        "h %.4f s, worst relative difference from exact RK4: midpoint ad %.1e, bd %.1e; "
+        "start node ad %.1e, bd %.1e\n",
+        h, mid_a, mid_b, node_a, node_b);
+    if (h < 0.05) {
+      EXPECT_GT(mid_a, 0.0);
+      EXPECT_LT(mid_a, 0.25 * node_a);  // 2.1e-2 against 2.7e-1
+      EXPECT_LT(mid_b, 0.5 * node_b);   // 3.2e-3 against 1.6e-2
+    } else {
+      EXPECT_EQ(mid_a, 0.0);
+      EXPECT_EQ(mid_b, 0.0);
+      EXPECT_GT(node_a, 0.1);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace aimpc::solver

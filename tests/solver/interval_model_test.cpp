@@ -30,15 +30,18 @@ Jacobians model(const ocp::Dynamics& f, Linearization method, const Eigen::Vecto
   return j;
 }
 
-// kNodeRk4 against kExactRk4 on linear dynamics, with 1 and 3 substeps of an interval of 0.2 s.
+// kNodeRk4 and kMidpointRk4 against kExactRk4 on linear dynamics, with 1, 2 and 3 substeps of
+// an interval of 0.2 s; the end state is composite RK4's, bit for bit.
 void expectNodeRk4IsExact(const ocp::Dynamics& f, const Eigen::VectorXd& x,
                           const Eigen::VectorXd& u) {
-  for (int substeps : {1, 3}) {
+  for (int substeps : {1, 2, 3}) {
     const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.2, substeps);
-    const Jacobians node = model(f, Linearization::kNodeRk4, x, u, 0.2, substeps);
-    EXPECT_LT((node.ad - exact.ad).cwiseAbs().maxCoeff(), 1e-13) << substeps;
-    EXPECT_LT((node.bd - exact.bd).cwiseAbs().maxCoeff(), 1e-13) << substeps;
-    EXPECT_EQ(node.end, exact.end) << substeps;
+    for (Linearization method : {Linearization::kNodeRk4, Linearization::kMidpointRk4}) {
+      const Jacobians node = model(f, method, x, u, 0.2, substeps);
+      EXPECT_LT((node.ad - exact.ad).cwiseAbs().maxCoeff(), 1e-13) << substeps;
+      EXPECT_LT((node.bd - exact.bd).cwiseAbs().maxCoeff(), 1e-13) << substeps;
+      EXPECT_EQ(node.end, exact.end) << substeps;
+    }
   }
 }
 
@@ -90,6 +93,59 @@ TEST(IntervalModel, NodeRk4IsSecondOrderOnANonlinearPendulum) {
   const double order = std::log2(error[0] / error[1]);
   EXPECT_GT(order, 1.7) << error[0] << " " << error[1];
   EXPECT_LT(order, 2.3) << error[0] << " " << error[1];
+}
+
+// The midpoint linearization is third order in h where the start node's is second: halving h
+// divides its Jacobian error by 8; the end state stays RK4's, with 1 and 2 substeps, and the
+// Jacobians are the same when the end state is not asked for.
+TEST(IntervalModel, MidpointRk4IsThirdOrderOnANonlinearPendulum) {
+  const PendulumDynamics f;
+  const Eigen::Vector2d x(2.0, 1.5);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
+  for (int substeps : {1, 2}) {
+    double error[2], node_error[2];
+    for (int i = 0; i < 2; ++i) {
+      const double h = i == 0 ? 0.04 : 0.02;
+      const Jacobians exact = model(f, Linearization::kExactRk4, x, u, h, substeps);
+      const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, h, substeps);
+      const Jacobians node = model(f, Linearization::kNodeRk4, x, u, h, substeps);
+      EXPECT_EQ(mid.end, exact.end);
+      {  // without the end state it stops at the midpoint, with the same Jacobians
+        auto data = f.createData();
+        IntervalWorkspace w(f.nx(), f.nu());
+        Eigen::MatrixXd ad(2, 2), bd(2, 1);
+        ASSERT_TRUE(linearizeInterval(f, *data, Linearization::kMidpointRk4, 0.0, x, u, h, substeps,
+                                      w, nullptr, ad, bd));
+        EXPECT_EQ(ad, mid.ad);
+        EXPECT_EQ(bd, mid.bd);
+      }
+      error[i] = (mid.ad - exact.ad).cwiseAbs().maxCoeff();
+      node_error[i] = (node.ad - exact.ad).cwiseAbs().maxCoeff();
+      EXPECT_GT(error[i], 0.0);
+      EXPECT_LT(error[i], 0.1 * node_error[i]) << substeps << " " << h;
+    }
+    const double order = std::log2(error[0] / error[1]);
+    EXPECT_GT(order, 2.7) << substeps << ": " << error[0] << " " << error[1];
+    EXPECT_LT(order, 3.3) << substeps << ": " << error[0] << " " << error[1];
+  }
+}
+
+// Where the midpoint Jacobian is stiff for the substeps (rho h_substep > kMidpointStiffness: the
+// pendulum's rho is about 2 1/s, here over 0.5 s), kMidpointRk4 takes the exact RK4 Jacobians.
+TEST(IntervalModel, MidpointRk4TakesTheExactJacobiansWhereStiff) {
+  const PendulumDynamics f;
+  const Eigen::Vector2d x(2.0, 1.5);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
+  for (int substeps : {1, 2}) {
+    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.5, substeps);
+    const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 0.5, substeps);
+    EXPECT_EQ(mid.ad, exact.ad) << substeps;
+    EXPECT_EQ(mid.bd, exact.bd) << substeps;
+    EXPECT_EQ(mid.end, exact.end) << substeps;
+  }
+  const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.5, 8);  // 62.5 ms substeps
+  const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 0.5, 8);
+  EXPECT_GT((mid.ad - exact.ad).cwiseAbs().maxCoeff(), 0.0);  // the midpoint model again
 }
 
 TEST(IntervalModel, StiffnessBoundLiesJustAboveTheSpectralRadius) {

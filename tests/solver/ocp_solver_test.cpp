@@ -135,20 +135,20 @@ TEST_P(OcpSolverContract, SwingsPendulumUpFromRest) {
   EXPECT_LT(std::abs(xf[1]), 0.2);
 }
 
-// The node-exponential LQ model on the substepped tail of a geometric grid: the pendulum
-// swing-up converges to the same cost and final state as with the exact RK4 Jacobians (the
-// rollout, and so the cost, is the same composite RK4 in both).
+// The one-linearization LQ models (node exponential, node RK4, midpoint RK4) on a geometric grid
+// with a substepped tail: the pendulum swing-up converges to the same cost and final state as
+// with the exact RK4 Jacobians (the rollout, and so the cost, is the same composite RK4 in all).
 TEST_P(OcpSolverContract, NodeLinearizationsSwingUpLikeTheExactOne) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
   ocp::Reference ref(2, 1);
   ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
   const TimeGrid grid = TimeGrid::geometric(60, 4.0, 0.02);
-  const Linearization methods[3] = {Linearization::kExactRk4, Linearization::kNodeExponential,
-                                    Linearization::kNodeRk4};
-  double cost[3] = {0.0, 0.0, 0.0};
-  Eigen::Vector2d final[3];
-  for (int m = 0; m < 3; ++m) {
+  const Linearization methods[4] = {Linearization::kExactRk4, Linearization::kNodeExponential,
+                                    Linearization::kNodeRk4, Linearization::kMidpointRk4};
+  double cost[4] = {0.0, 0.0, 0.0, 0.0};
+  Eigen::Vector2d final[4];
+  for (int m = 0; m < 4; ++m) {
     SolverSettings settings;
     settings.relative_cost_tolerance = 1e-7;
     settings.max_integration_step = 0.03;
@@ -159,7 +159,7 @@ TEST_P(OcpSolverContract, NodeLinearizationsSwingUpLikeTheExactOne) {
     cost[m] = r.cost;
     final[m] = solver->states().back();
   }
-  for (int m = 1; m < 3; ++m) {
+  for (int m = 1; m < 4; ++m) {
     EXPECT_NEAR(cost[m], cost[0], 1e-3 * cost[0]) << m;
     EXPECT_LT((final[m] - final[0]).norm(), 0.02) << m;
     EXPECT_LT(std::abs(std::remainder(final[m][0], 2 * M_PI)), 0.05) << m;

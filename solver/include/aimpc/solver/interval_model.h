@@ -14,11 +14,24 @@
 //                     interval instead of 4 per substep; it neglects how A and B change across
 //                     the stages (an O(h^2) error in ad, bd; the end state F stays composite
 //                     RK4 of the nonlinear dynamics). Stable where RK4 is.
+//   kMidpointRk4:     the same Jacobians of RK4 on a linear system, but with (A, B) taken at the
+//                     interval's midpoint t + h/2 on its RK4 trajectory: the linearization
+//                     replaces the flow of the RK4 stage there (rk4.h), so an interval costs
+//                     one dynamics derivative and 4 n - 1 flows, its end state included. The
+//                     midpoint cancels the first-order change of A and B across the interval:
+//                     the error in ad, bd is O(h^3) (Magnus: h A(t + h/2) is the integral of A
+//                     to O(h^3)) instead of kNodeRk4's O(h^2). Where the midpoint Jacobian's
+//                     stiffness bound rho exceeds kMidpointStiffness / h_substep, A changes
+//                     too much within a substep for one linearization (an identified stuck door
+//                     destabilized the rollout's feedback in `aimpc bench faults`): that
+//                     interval takes the exact RK4 Jacobians (the midpoint's one derivative is
+//                     then extra work).
 // With `stiffness` not null it also receives rho >= the spectral radius [1/s] of the continuous
 // Jacobian df/dx at a point of the interval (the start node for kNodeExponential on substepped
-// intervals and kNodeRk4, the last RK4 stage otherwise), by Gelfand's bound |A^k|_1^(1/k) for
-// k = 2, 4, 8 (squarings; at k = 8 within 4 % of the largest |lambda| on the ballbot, whose
-// Gershgorin bound is 13 times too large): the fastest mode that explicit RK4 must resolve
+// intervals and kNodeRk4, the midpoint for kMidpointRk4, the last RK4 stage otherwise), by
+// Gelfand's bound |A^k|_1^(1/k) for k = 2, 4, 8 (squarings; at k = 8 within 4 % of the largest
+// |lambda| on the ballbot, whose Gershgorin bound is 13 times too large): the fastest mode that
+// explicit RK4 must resolve
 // (|lambda| h < 2.785). The squarings stop at the first bound <= stiffness_enough (each one is
 // no larger than the one before: a caller that only needs to know whether rho is below a
 // threshold passes it). Products by A and B use A = [0 I; A_vq A_vv], B = [0; B_v] where f has
@@ -34,7 +47,7 @@
 
 namespace aimpc::solver {
 
-enum class Linearization { kExactRk4, kNodeExponential, kNodeRk4 };
+enum class Linearization { kExactRk4, kNodeExponential, kNodeRk4, kMidpointRk4 };
 
 struct IntervalWorkspace {
   IntervalWorkspace(int nx, int nu);
@@ -42,7 +55,7 @@ struct IntervalWorkspace {
   Eigen::VectorXd xdot;      // f at the start node (kNodeExponential)
   Eigen::MatrixXd a_c, b_c;  // continuous linearization at the start node
   ZohWorkspace zoh;
-  Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound; Horner scratch (kNodeRk4)
+  Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound; Horner scratch
   Eigen::MatrixXd psi, bd_sub, bd_acc;
 };
 
@@ -50,8 +63,20 @@ struct IntervalWorkspace {
 // (0: all three).
 double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w, double enough = 0.0);
 
+// ad, bd: the Jacobians of composite RK4 with `substeps` substeps of h [s] on the linear system
+// xdot = a_c x + b_c u (Horner, three products per substep, blocked for the second-order form).
+// False when a result is not finite.
+bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c, double h,
+                          int substeps, IntervalWorkspace& w, ocp::MatrixRef ad, ocp::MatrixRef bd);
+
 // Whether the square A has the second-order form [0 I; * *] (blocks nx / 2; exact zeros, ones).
 bool isSecondOrder(const Eigen::MatrixXd& a);
+
+// kMidpointRk4 takes the exact RK4 Jacobians on an interval whose midpoint Jacobian bound rho
+// [1/s] exceeds kMidpointStiffness / h_substep [-]. 1 lost `bench faults`' stuck door, 0.5 meets
+// every target of `bench paper` and `bench faults`; the ballbot's own modes (rho about 9-12 1/s)
+// stay below it on intervals up to about 45 ms.
+inline constexpr double kMidpointStiffness = 0.5;
 
 // Whether `method` takes the exact Jacobians of composite RK4 on an interval of `substeps`
 // substeps (kExactRk4 always, kNodeExponential on one-substep intervals), rather than one

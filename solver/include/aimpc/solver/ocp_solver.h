@@ -71,8 +71,8 @@ struct SolverTimings {  // [us], summed over the iterations of one solve()
   // SLQ: the rollout of the current policy; SQP: 0 (the nodes are the decision variables).
   double rollout = 0;
   // interval models and cost quadratization (SQP: and the defects). SLQ's first iteration: with
-  // worker threads they overlap the rollout and this is the time after it; on one thread with
-  // exact_rk4 the rollout is done with them, and counted here (rollout 0)
+  // worker threads they overlap the rollout and this is the time after it; on one thread the
+  // rollout is done with them, and counted here (rollout 0)
   double linearization = 0;
   double backward_pass = 0;  // Riccati recursion (SQP: and the forward pass of the step)
   double line_search = 0;    // trial rollouts (SLQ) or trial node evaluations (SQP)

@@ -49,5 +49,14 @@ bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, do
                              ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, int substeps,
                              Rk4Workspace& w, ocp::VectorRef x_next, ocp::MatrixRef ad,
                              ocp::MatrixRef bd);
+// Composite RK4 whose stage at the interval's midpoint t + h/2 is evaluated with f.linearize():
+// a (nx x nx) = df/dx and b (nx x nu) = df/du there, on the RK4 trajectory (stage 2 of substep
+// (n - 1) / 2 for odd n, stage 1 of substep n / 2 for even n). With x_next it integrates to the
+// end (the same x_next as rk4Integrate, bit for bit: a Dynamics' linearize() gives flow()'s
+// xdot); without, it stops at the midpoint.
+bool rk4IntegrateLinearizingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                                     ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
+                                     int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
+                                     ocp::MatrixRef a, ocp::MatrixRef b);
 
 }  // namespace aimpc::solver
