@@ -103,8 +103,7 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
       return false;
     // stiff for its substeps: the exact Jacobians instead (the bound squares only until it
     // decides both this and the caller's question)
-    const double hs = h / std::max(1, substeps);
-    const double limit = kMidpointStiffness / hs;
+    const double limit = midpointStiffnessLimit(h, substeps);
     const double rho = spectralRadiusBound(
         w.a_c, w, stiffness ? std::min(limit, std::max(stiffness_enough, 0.0)) : limit);
     if (stiffness) *stiffness = rho;

@@ -91,7 +91,10 @@ void OcpSolver::adaptSubsteps(bool from_stiffness) {
     substeps_[k] = n;
     substep_weights_[k] = n;
     // dynamics derivative evaluations of the interval model
-    weights_[k] = exactRk4Jacobians(settings_.linearization, n) ? 4.0 * n : 1.5 + n;
+    const bool exact = exactRk4Jacobians(settings_.linearization, n) ||
+                       (settings_.linearization == Linearization::kMidpointRk4 &&
+                        stiffness_[k] > midpointStiffnessLimit(grid_.steps[k], n));
+    weights_[k] = exact ? 4.0 * n : 1.5 + n;
   }
 }
 
@@ -148,11 +151,23 @@ OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::
 bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
                              const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
                              Eigen::VectorXd* x_next) {
-  const bool good = linearizeInterval(
-      *problem_.dynamics, *w.data.dynamics, settings_.linearization, t_[k], x[k], u[k],
-      grid_.steps[k], substeps_[k], w.interval, x_next, a_[k], b_[k],
-      settings_.adaptive_substeps && max_substeps_[k] > 1 ? &stiffness_[k] : nullptr,
-      oneSubstepStiffness(grid_.steps[k]));
+  const double h = grid_.steps[k];
+  const bool adaptive = settings_.adaptive_substeps && max_substeps_[k] > 1;
+  Linearization method = exact_models_ ? Linearization::kExactRk4 : settings_.linearization;
+  double* stiffness = adaptive ? &stiffness_[k] : nullptr;
+  double enough = oneSubstepStiffness(h);
+  if (method == Linearization::kMidpointRk4) {
+    // Stiff for one linearization at the last iteration: the exact Jacobians straight away, not
+    // after paying for the midpoint's. The bound is kept on every interval and decided against
+    // the limit, so that the interval returns to the midpoint model once it is below.
+    const double limit = midpointStiffnessLimit(h, substeps_[k]);
+    if (stiffness_[k] > limit) method = Linearization::kExactRk4;
+    stiffness = &stiffness_[k];
+    enough = adaptive ? std::min(enough, limit) : limit;
+  }
+  const bool good =
+      linearizeInterval(*problem_.dynamics, *w.data.dynamics, method, t_[k], x[k], u[k], h,
+                        substeps_[k], w.interval, x_next, a_[k], b_[k], stiffness, enough);
   ocp::runningQuadratic(problem_, w.data, ref, t_[k], x[k], u[k], grid_.steps[k], q_[k]);
   return good && std::isfinite(q_[k].value) && q_[k].dx.allFinite() && q_[k].du.allFinite() &&
          q_[k].dxx.allFinite() && q_[k].duu.allFinite();

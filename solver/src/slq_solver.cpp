@@ -100,6 +100,16 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   // it (as its nodes come out, when there are worker threads).
   bool linearized = false;
   double cost = rolloutAndLinearize(x0, ref, linearized, result.timings);
+  if (!std::isfinite(cost) && start_kind == Start::kWarm &&
+      settings_.linearization != Linearization::kExactRk4) {
+    // The gains from the one-linearization interval models did not hold the rollout (it
+    // diverged): once more with those of the exact RK4 Jacobians around the last solution.
+    exact_models_ = true;
+    double unused = 0.0;
+    if (linearize(ref, nullptr) && backward(nullptr, unused) == RiccatiOutcome::kOk)
+      cost = rolloutAndLinearize(x0, ref, linearized, result.timings);
+    exact_models_ = false;
+  }
   if (!std::isfinite(cost)) {
     result.status = SolverStatus::kNonFinite;
     return result;

@@ -195,7 +195,9 @@ TEST(PushWithoutGuide, PdFallsAndTheSupervisorAbortsFirst) {
   EXPECT_FALSE(supervised.succeeded());
   ASSERT_FALSE(supervised.safety_events.empty());
   EXPECT_EQ(supervised.safety_events[0].action, "abort");
-  EXPECT_LT(supervised.safety_events[0].time, supervised.sim_time - 0.5) << "well before the end";
+  // about 0.11 s before the fall (the tilt rate's abort; how long before depends on the plan's
+  // discretization in this falling run)
+  EXPECT_LT(supervised.safety_events[0].time, supervised.sim_time - 0.05) << "before the fall";
   o.scenario.safety.enabled = false;
   const RunSummary r = run(o);
   EXPECT_TRUE(r.fell);

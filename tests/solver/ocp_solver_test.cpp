@@ -479,5 +479,34 @@ INSTANTIATE_TEST_SUITE_P(Solvers, AdaptiveSubsteps,
                          ::testing::Values(Algorithm::kSlq, Algorithm::kSqp),
                          [](const auto& info) { return std::string(toString(info.param)); });
 
+// A warm SLQ rollout that fails with the gains of one-linearization interval models is tried
+// once more with the gains of the exact RK4 Jacobians around the last solution (here the failure
+// is one transient NaN of the dynamics: the second attempt succeeds). With exact_rk4 the update
+// reports it, and the solution stays the last accepted one.
+TEST(SlqSolver, FailedRolloutIsRetriedWithTheExactModelsGains) {
+  auto dyn = std::make_shared<PendulumDynamics>();
+  const auto p = pendulumProblem(dyn);
+  ocp::Reference ref(2, 1);
+  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+  const TimeGrid grid = TimeGrid::geometric(20, 1.0, 0.02);
+  const Eigen::Vector2d x0(0.3, 0.0);
+  for (Linearization method : {Linearization::kMidpointRk4, Linearization::kExactRk4}) {
+    SolverSettings settings;
+    settings.linearization = method;
+    settings.max_integration_step = 0.03;
+    const auto solver = makeOcpSolver(p, grid, settings);
+    ASSERT_TRUE(succeeded(solver->solve(0.0, x0, ref, 1).status));
+    const std::vector<Eigen::VectorXd> before = solver->states();
+    dyn->nan_evaluations = 1;  // the first evaluation of the next rollout
+    const SolverResult r = solver->solve(0.01, x0, ref, 1);
+    if (method == Linearization::kExactRk4) {
+      EXPECT_EQ(r.status, SolverStatus::kNonFinite);
+    } else {
+      EXPECT_TRUE(succeeded(r.status)) << toString(r.status);
+      EXPECT_NE(solver->states()[1], before[1]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace aimpc::solver

@@ -77,6 +77,10 @@ bool isSecondOrder(const Eigen::MatrixXd& a);
 // every target of `bench paper` and `bench faults`; the ballbot's own modes (rho about 9-12 1/s)
 // stay below it on intervals up to about 45 ms.
 inline constexpr double kMidpointStiffness = 0.5;
+// That limit [1/s] for an interval h [s] of `substeps` substeps.
+inline double midpointStiffnessLimit(double h, int substeps) {
+  return kMidpointStiffness * std::max(1, substeps) / h;
+}
 
 // Whether `method` takes the exact Jacobians of composite RK4 on an interval of `substeps`
 // substeps (kExactRk4 always, kNodeExponential on one-substep intervals), rather than one

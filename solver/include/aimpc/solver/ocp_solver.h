@@ -166,7 +166,11 @@ class OcpSolver {
   double mu_;
   std::vector<double> t_, offsets_;
   std::vector<int> substeps_, max_substeps_;
-  std::vector<double> stiffness_;  // [1/s] per interval, from linearize() when adaptive
+  // [1/s] per interval, from linearize() when adaptive, and always with kMidpointRk4 (whose
+  // intervals found stiff at the last iteration take the exact Jacobians at the next)
+  std::vector<double> stiffness_;
+  // linearizeOne() takes the exact RK4 Jacobians whatever settings_.linearization says
+  bool exact_models_ = false;
   std::vector<Eigen::VectorXd> x_, u_, l_;
   std::vector<Eigen::MatrixXd> k_, a_, b_;
   std::vector<ocp::QuadraticApproximation> q_;

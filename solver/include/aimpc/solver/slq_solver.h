@@ -35,6 +35,9 @@ class SlqSolver final : public OcpSolver {
   // the rollout releases them and the calling thread joins them when it is done; on one thread
   // with exact_rk4 the rollout's steps are the interval models' own. Every interval is computed
   // the same on any thread, so the result does not depend on the thread count.
+  // solve() retries a warm rollout that fails with the gains of one-linearization interval
+  // models (not exact_rk4) once, with the gains of the exact RK4 Jacobians around the last
+  // solution (exact_models_): at a 2 ms MPC period the heavy door's MRAC run diverged there.
   double rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref, bool& linearized,
                              SolverTimings& timings);
   std::vector<Eigen::VectorXd> xt_, ut_;
