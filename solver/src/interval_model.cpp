@@ -90,7 +90,7 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
                        ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness,
-                       double stiffness_enough) {
+                       double stiffness_enough, const Eigen::VectorXd* x_mid) {
   if (method == Linearization::kNodeRk4) {
     if (!f.linearize(data, t, x, u, w.xdot, w.a_c, w.b_c)) return false;
     if (stiffness) *stiffness = spectralRadiusBound(w.a_c, w, stiffness_enough);
@@ -98,9 +98,14 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     return !x_next || rk4Integrate(f, data, t, x, u, h, substeps, w.rk4, *x_next);
   }
   if (method == Linearization::kMidpointRk4) {
-    if (!rk4IntegrateLinearizingMidpoint(f, data, t, x, u, h, substeps, w.rk4, x_next, w.a_c,
-                                         w.b_c))
+    if (x_mid && !x_next) {
+      if (!f.linearize(data, rk4MidpointTime(t, h, substeps), *x_mid, u, w.xdot, w.a_c, w.b_c) ||
+          !w.a_c.allFinite() || !w.b_c.allFinite())
+        return false;
+    } else if (!rk4IntegrateLinearizingMidpoint(f, data, t, x, u, h, substeps, w.rk4, x_next, w.a_c,
+                                                w.b_c)) {
       return false;
+    }
     // stiff for its substeps: the exact Jacobians instead (the bound squares only until it
     // decides both this and the caller's question)
     const double limit = midpointStiffnessLimit(h, substeps);

@@ -150,7 +150,7 @@ OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::
 
 bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
                              const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
-                             Eigen::VectorXd* x_next) {
+                             Eigen::VectorXd* x_next, const Eigen::VectorXd* x_mid) {
   const double h = grid_.steps[k];
   const bool adaptive = settings_.adaptive_substeps && max_substeps_[k] > 1;
   Linearization method = exact_models_ ? Linearization::kExactRk4 : settings_.linearization;
@@ -167,7 +167,7 @@ bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd
   }
   const bool good =
       linearizeInterval(*problem_.dynamics, *w.data.dynamics, method, t_[k], x[k], u[k], h,
-                        substeps_[k], w.interval, x_next, a_[k], b_[k], stiffness, enough);
+                        substeps_[k], w.interval, x_next, a_[k], b_[k], stiffness, enough, x_mid);
   ocp::runningQuadratic(problem_, w.data, ref, t_[k], x[k], u[k], grid_.steps[k], q_[k]);
   return good && std::isfinite(q_[k].value) && q_[k].dx.allFinite() && q_[k].du.allFinite() &&
          q_[k].dxx.allFinite() && q_[k].duu.allFinite();

@@ -13,24 +13,31 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 SlqSolver::SlqSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
                      SolverSettings settings)
-    : OcpSolver(problem, std::move(grid), settings), xt_(x_), ut_(u_) {}
+    : OcpSolver(problem, std::move(grid), settings), xt_(x_), ut_(u_), x_mid_(u_.size(), x_[0]) {}
 
 double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
                           std::atomic<int>* ready, bool* modeled) {
   Worker& w = *workers_[0];
   xt_[0] = x0;
   double cost = 0.0;
+  // the workers' midpoint models start from the midpoint states the rollout stores
+  const bool record = ready && settings_.linearization == Linearization::kMidpointRk4;
   int k = 0;
   for (; k < n_; ++k) {
     ut_[k] = u_[k];
     if (alpha != 0.0) ut_[k] += alpha * l_[k];
     ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
-    if (ready) ready->store(k + 1, std::memory_order_release);  // (xt_[k], ut_[k]) are final
+    if (ready && !record) ready->store(k + 1, std::memory_order_release);  // (xt_[k], ut_[k])
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
-    if (modeled ? !linearizeOne(w, k, xt_, ut_, ref, &xt_[k + 1])
-                : !rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k],
-                                grid_.steps[k], substeps_[k], w.interval.rk4, xt_[k + 1]))
-      break;
+    const bool stepped =
+        modeled  ? linearizeOne(w, k, xt_, ut_, ref, &xt_[k + 1])
+        : record ? rk4IntegrateRecordingMidpoint(*problem_.dynamics, *w.data.dynamics, t_[k],
+                                                 xt_[k], ut_[k], grid_.steps[k], substeps_[k],
+                                                 w.interval.rk4, xt_[k + 1], x_mid_[k])
+                 : rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k],
+                                grid_.steps[k], substeps_[k], w.interval.rk4, xt_[k + 1]);
+    if (record) ready->store(k + 1, std::memory_order_release);  // and x_mid_[k]
+    if (!stepped) break;
   }
   if (ready) ready->store(n_, std::memory_order_release);  // on failure too: nobody waits on
   if (k < n_) return kNaN;
@@ -65,7 +72,7 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
          k = next.fetch_add(1, std::memory_order_relaxed)) {
       while (ready.load(std::memory_order_acquire) <= k)
         WorkerPool::relax();
-      if (!linearizeOne(w, k, xt_, ut_, ref, nullptr)) w.ok = false;
+      if (!linearizeOne(w, k, xt_, ut_, ref, nullptr, &x_mid_[k])) w.ok = false;
     }
   };
   pool_.parallelFor(pool_.threads(), body);

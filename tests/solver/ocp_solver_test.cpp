@@ -352,29 +352,34 @@ namespace aimpc::solver {
 namespace {
 
 // Two worker threads split the interval models and (SQP) the trial evaluations; every sum is
-// taken in node order afterwards, so the iterates are bit-identical to one thread's.
+// taken in node order afterwards, so the iterates are bit-identical to one thread's, with the
+// exact RK4 Jacobians and with the midpoint models (on two threads the SLQ's worker linearizes
+// at the midpoint states its rollout stored).
 TEST_P(OcpSolverContract, TwoThreadsGiveTheSameIteratesAsOne) {
-  auto dyn = std::make_shared<testing::PendulumDynamics>();
-  const auto p = pendulumProblem(dyn);
-  ocp::Reference ref(2, 1);
-  ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
-  std::vector<Eigen::VectorXd> states[2];
-  double cost[2];
-  for (int threads = 1; threads <= 2; ++threads) {
-    SolverSettings settings;
-    settings.threads = threads;
-    settings.max_integration_step = 0.03;
-    const auto solver = make(p, TimeGrid::geometric(40, 3.0, 0.02), settings);
-    SolverResult r;
-    for (int update = 0; update < 20; ++update)
-      r = solver->solve(0.005 * update, Eigen::Vector2d(M_PI - 0.01 * update, 0.0), ref, 2);
-    ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
-    states[threads - 1] = solver->states();
-    cost[threads - 1] = r.cost;
+  for (Linearization method : {Linearization::kExactRk4, Linearization::kMidpointRk4}) {
+    auto dyn = std::make_shared<testing::PendulumDynamics>();
+    const auto p = pendulumProblem(dyn);
+    ocp::Reference ref(2, 1);
+    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+    std::vector<Eigen::VectorXd> states[2];
+    double cost[2];
+    for (int threads = 1; threads <= 2; ++threads) {
+      SolverSettings settings;
+      settings.threads = threads;
+      settings.max_integration_step = 0.03;
+      settings.linearization = method;
+      const auto solver = make(p, TimeGrid::geometric(40, 3.0, 0.02), settings);
+      SolverResult r;
+      for (int update = 0; update < 20; ++update)
+        r = solver->solve(0.005 * update, Eigen::Vector2d(M_PI - 0.01 * update, 0.0), ref, 2);
+      ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
+      states[threads - 1] = solver->states();
+      cost[threads - 1] = r.cost;
+    }
+    EXPECT_EQ(cost[0], cost[1]);
+    for (size_t k = 0; k < states[0].size(); ++k)
+      EXPECT_EQ(states[0][k], states[1][k]) << "node " << k;
   }
-  EXPECT_EQ(cost[0], cost[1]);
-  for (size_t k = 0; k < states[0].size(); ++k)
-    EXPECT_EQ(states[0][k], states[1][k]) << "node " << k;
 }
 
 // Both solvers solve the same discrete problem (composite RK4 dynamics, rectangle-rule cost):

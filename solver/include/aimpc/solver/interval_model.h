@@ -103,12 +103,14 @@ inline double oneSubstepStiffness(double h) {
   return 1.0 / h;
 }
 
-// Writes ad, bd and, when x_next is not null, F(x, u) into it. Returns false when the dynamics
+// Writes ad, bd and, when x_next is not null, F(x, u) into it. kMidpointRk4 without x_next
+// linearizes at x_mid when given (the midpoint state rk4IntegrateRecordingMidpoint stored)
+// instead of integrating to the midpoint. Returns false when the dynamics
 // fail or a result is not finite.
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
                        ocp::MatrixRef ad, ocp::MatrixRef bd, double* stiffness = nullptr,
-                       double stiffness_enough = 0.0);
+                       double stiffness_enough = 0.0, const Eigen::VectorXd* x_mid = nullptr);
 
 }  // namespace aimpc::solver

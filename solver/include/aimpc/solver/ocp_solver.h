@@ -130,7 +130,7 @@ class OcpSolver {
   // when adaptive); false when a value is not finite. linearizeTerminal: qf_ at x_end.
   bool linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
                     const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
-                    Eigen::VectorXd* x_next);
+                    Eigen::VectorXd* x_next, const Eigen::VectorXd* x_mid = nullptr);
   bool linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Reference& ref);
   // Riccati recursion with the Levenberg-Marquardt schedule of the settings (riccati.h).
   RiccatiOutcome backward(const std::vector<Eigen::VectorXd>* defects, double& expected);

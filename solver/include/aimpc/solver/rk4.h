@@ -58,5 +58,13 @@ bool rk4IntegrateLinearizingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& 
                                      ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                                      int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
                                      ocp::MatrixRef a, ocp::MatrixRef b);
+// rk4Integrate (the same x_next, bit for bit) that also stores the state of that midpoint stage
+// into x_mid (nx), at the time rk4MidpointTime(t, h, substeps), so that another thread can
+// linearize there without integrating to it.
+bool rk4IntegrateRecordingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                                   ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
+                                   int substeps, Rk4Workspace& w, Eigen::VectorXd& x_next,
+                                   Eigen::VectorXd& x_mid);
+double rk4MidpointTime(double t, double h, int substeps);
 
 }  // namespace aimpc::solver

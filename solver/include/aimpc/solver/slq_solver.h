@@ -41,6 +41,8 @@ class SlqSolver final : public OcpSolver {
   double rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref, bool& linearized,
                              SolverTimings& timings);
   std::vector<Eigen::VectorXd> xt_, ut_;
+  // midpoint_rk4 with worker threads: each interval's midpoint state, from the rollout
+  std::vector<Eigen::VectorXd> x_mid_;
 };
 
 }  // namespace aimpc::solver
