@@ -91,10 +91,7 @@ void OcpSolver::adaptSubsteps(bool from_stiffness) {
     substeps_[k] = n;
     substep_weights_[k] = n;
     // dynamics derivative evaluations of the interval model
-    const bool exact = exactRk4Jacobians(settings_.linearization, n) ||
-                       (settings_.linearization == Linearization::kMidpointRk4 &&
-                        stiffness_[k] > midpointStiffnessLimit(grid_.steps[k], n));
-    weights_[k] = exact ? 4.0 * n : 1.5 + n;
+    weights_[k] = exactRk4Jacobians(intervalMethod(k), n) ? 4.0 * n : 1.5 + n;
   }
 }
 
@@ -148,20 +145,28 @@ OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::
   return Start::kCold;
 }
 
+Linearization OcpSolver::intervalMethod(int k) const {
+  if (exact_models_) return Linearization::kExactRk4;
+  // stiff for one linearization at the last iteration: the exact Jacobians straight away, not
+  // after paying for the midpoint's
+  if (settings_.linearization == Linearization::kMidpointRk4 &&
+      stiffness_[k] > midpointStiffnessLimit(grid_.steps[k], substeps_[k]))
+    return Linearization::kExactRk4;
+  return settings_.linearization;
+}
+
 bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
                              const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
                              Eigen::VectorXd* x_next, const Eigen::VectorXd* x_mid) {
   const double h = grid_.steps[k];
   const bool adaptive = settings_.adaptive_substeps && max_substeps_[k] > 1;
-  Linearization method = exact_models_ ? Linearization::kExactRk4 : settings_.linearization;
+  const Linearization method = intervalMethod(k);
   double* stiffness = adaptive ? &stiffness_[k] : nullptr;
   double enough = oneSubstepStiffness(h);
-  if (method == Linearization::kMidpointRk4) {
-    // Stiff for one linearization at the last iteration: the exact Jacobians straight away, not
-    // after paying for the midpoint's. The bound is kept on every interval and decided against
-    // the limit, so that the interval returns to the midpoint model once it is below.
+  if (settings_.linearization == Linearization::kMidpointRk4) {
+    // The bound is kept on every interval and decided against the midpoint limit, so that an
+    // interval sent to the exact Jacobians returns to the midpoint model once it is below.
     const double limit = midpointStiffnessLimit(h, substeps_[k]);
-    if (stiffness_[k] > limit) method = Linearization::kExactRk4;
     stiffness = &stiffness_[k];
     enough = adaptive ? std::min(enough, limit) : limit;
   }

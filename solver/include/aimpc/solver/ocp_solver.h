@@ -132,6 +132,10 @@ class OcpSolver {
                     const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
                     Eigen::VectorXd* x_next, const Eigen::VectorXd* x_mid = nullptr);
   bool linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Reference& ref);
+  // The interval model linearizeOne() builds for interval k: settings_.linearization, or the
+  // exact RK4 Jacobians under exact_models_ and on midpoint_rk4 intervals found stiff (at their
+  // current substeps) by the last iteration.
+  Linearization intervalMethod(int k) const;
   // Riccati recursion with the Levenberg-Marquardt schedule of the settings (riccati.h).
   RiccatiOutcome backward(const std::vector<Eigen::VectorXd>* defects, double& expected);
   // Steps 3-4 of an iteration, shared by the solvers: up to 8 attempts of `riccati()` (the
