@@ -7,7 +7,10 @@ namespace aimpc::control {
 MpcDriver::MpcDriver(const ocp::OptimalControlProblem& problem, const mpc::MpcSettings& settings,
                      const ocp::Reference& initial_reference, double period, double latency,
                      bool realtime, ParameterSetter setter, int parameter_size)
-    : setter_(std::move(setter)), period_(period), latency_(latency) {
+    : setter_(std::move(setter)),
+      parameters_(Eigen::VectorXd::Zero(parameter_size)),
+      period_(period),
+      latency_(latency) {
   if (realtime)
     thread_ = std::make_unique<mpc::MpcThread>(problem, settings, initial_reference, period,
                                                setter_, parameter_size);
@@ -22,7 +25,10 @@ void MpcDriver::update(double t, ocp::ConstVectorRef x, const ocp::Reference& re
     thread_->postObservation(t, x, parameters);
     return;
   }
-  if (setter_) setter_(parameters);
+  if (setter_) {
+    parameters_ = parameters;  // the setter takes a vector: a copy into ours, not a temporary
+    setter_(parameters_);
+  }
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const mpc::MpcUpdate up = sync_->update(t, x, ref);

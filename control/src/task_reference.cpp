@@ -177,7 +177,8 @@ void TaskReference::fill(double t, double offset, double span, ocp::Reference& r
   const int n = static_cast<int>(std::ceil(span / 0.05)) + 1;
   times_.resize(n);
   states_.resize(n, x0_);
-  inputs_.resize(n, Eigen::VectorXd::Zero(m_.nu()));
+  if (static_cast<int>(inputs_.size()) != n)  // the zero vector is a temporary: only to grow
+    inputs_.resize(n, Eigen::VectorXd::Zero(m_.nu()));
   positions_.resize(n);
   quats_.resize(n);
   for (int i = 0; i < n; ++i) {

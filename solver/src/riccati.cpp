@@ -53,7 +53,9 @@ bool RiccatiRecursion::pass(const std::vector<Eigen::MatrixXd>& a,
     sv_.noalias() += k[i].transpose() * qu_;
     s_ = qxx_;
     s_.noalias() += qux_.transpose() * k[i];
-    s_ = 0.5 * (s_ + s_.transpose()).eval();
+    for (Eigen::Index j = 0; j < s_.cols(); ++j)  // symmetrized in place: no temporary
+      for (Eigen::Index i = j + 1; i < s_.rows(); ++i)
+        s_(i, j) = s_(j, i) = 0.5 * (s_(i, j) + s_(j, i));
     if (!sv_.allFinite() || !s_.allFinite()) {
       non_finite = true;
       return false;

@@ -13,7 +13,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 SlqSolver::SlqSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
                      SolverSettings settings)
-    : OcpSolver(problem, std::move(grid), settings), xt_(x_), ut_(u_), x_mid_(u_.size(), x_[0]) {}
+    : OcpSolver(problem, std::move(grid), settings),
+      xt_(x_),
+      ut_(u_),
+      x_mid_(u_.size(), x_[0]),
+      dx_(x_[0]) {}
 
 double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
                           std::atomic<int>* ready, bool* modeled) {
@@ -26,7 +30,8 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
   for (; k < n_; ++k) {
     ut_[k] = u_[k];
     if (alpha != 0.0) ut_[k] += alpha * l_[k];
-    ut_[k].noalias() += k_[k] * (xt_[k] - x_[k]);
+    dx_ = xt_[k] - x_[k];  // a named vector: the product would allocate a temporary for it
+    ut_[k].noalias() += k_[k] * dx_;
     if (ready && !record) ready->store(k + 1, std::memory_order_release);  // (xt_[k], ut_[k])
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
     const bool stepped =

@@ -40,5 +40,21 @@ TEST(Allocation, DynamicsAndLinearizationAllocateNothing) {
   delete p;
 }
 
+// Eigen's dynamic-size temporaries come from std::malloc, not operator new: the counter sees
+// them too (it once did not, and a temporary per Riccati step and per rollout node went unseen).
+TEST(Allocation, TheCounterSeesEigenTemporaries) {
+  const Eigen::MatrixXd k = Eigen::MatrixXd::Ones(6, 16);
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(16), x_ref = Eigen::VectorXd::Zero(16);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
+  testing::AllocationScope scope;
+  u.noalias() += k * (x - x_ref);  // the difference is evaluated into a heap temporary
+  EXPECT_GE(scope.count(), 1u);
+  EXPECT_DOUBLE_EQ(u[0], 16.0);
+  testing::AllocationScope none;
+  u.noalias() += k * x;  // a plain product into an existing vector does not allocate
+  EXPECT_EQ(none.count(), 0u);
+  EXPECT_DOUBLE_EQ(u[0], 32.0);
+}
+
 }  // namespace
 }  // namespace aimpc::model

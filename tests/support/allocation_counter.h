@@ -1,12 +1,14 @@
-// Counts heap allocations made through global operator new in this test binary, to prove that
-// hot paths (an MPC iteration, a control tick, a dynamics call) allocate nothing after warm-up.
+// Counts heap allocations made in this test binary (global operator new and malloc & co.), to prove
+// that hot paths (an MPC iteration, a control tick, a dynamics call) allocate nothing after
+// warm-up.
 #pragma once
 
 #include <cstddef>
 
 namespace aimpc::testing {
 
-// Number of operator new calls since program start (all threads).
+// Number of heap allocations since program start (all threads): operator new and the C
+// allocator (malloc, calloc, realloc, aligned_alloc, memalign, posix_memalign: Eigen's).
 std::size_t allocationCount();
 
 // Counts the allocations made while it is alive.

@@ -62,6 +62,7 @@ class MpcDriver {
   std::unique_ptr<mpc::Mpc> sync_;
   std::unique_ptr<mpc::MpcThread> thread_;
   ParameterSetter setter_;
+  Eigen::VectorXd parameters_;  // parameter_size: the synchronous setter's argument
   double period_, latency_;
   mpc::Policy active_, pending_;
   double pending_from_ = -1.0;

@@ -43,6 +43,7 @@ class SlqSolver final : public OcpSolver {
   std::vector<Eigen::VectorXd> xt_, ut_;
   // midpoint_rk4 with worker threads: each interval's midpoint state, from the rollout
   std::vector<Eigen::VectorXd> x_mid_;
+  Eigen::VectorXd dx_;  // the rollout's x - x_k (worker 0's thread only)
 };
 
 }  // namespace aimpc::solver
