@@ -6,17 +6,14 @@
 namespace aimpc::model::detail {
 namespace {
 
-// out = r0 * Rot(axis, angle); coordinate axes take a 12-multiply shortcut.
-void rotateAboutAxis(const Eigen::Matrix3d& r0, const Eigen::Vector3d& axis, double angle,
+// out = r0 * Rot(axis, angle); a coordinate axis k (0, 1, 2) takes a 12-multiply shortcut.
+void rotateAboutAxis(const Eigen::Matrix3d& r0, const Eigen::Vector3d& axis, int k, double angle,
                      Eigen::Matrix3d& out) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  int k = -1;
-  for (int a = 0; a < 3; ++a)
-    if (axis[a] == 1.0 && axis[(a + 1) % 3] == 0.0 && axis[(a + 2) % 3] == 0.0) k = a;
   if (k < 0) {
     out.noalias() = r0 * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     return;
   }
+  const double c = std::cos(angle), s = std::sin(angle);
   // Rotation about e_k mixes columns k+1 and k+2 (cyclic): e1' = c e1 + s e2, e2' = -s e1 + c e2.
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   out.col(k) = r0.col(k);
@@ -30,21 +27,31 @@ void kinematicsPass(const RobotModel& model, RobotData& data, ConstVectorRef q) 
   const int nv = model.nv();
   for (int i = 0; i < nv; ++i) {
     const DofDescription& d = model.dof(i);
+    const DofTraits& t = model.traits(i);
     const int p = d.parent;
+    // the frame before the joint moves: parent * placement (the traits skip identity factors)
     Eigen::Matrix3d r0;
     Eigen::Vector3d origin;
     if (p < 0) {
       r0 = d.placement_rotation;
       origin = d.placement_translation;
     } else {
-      r0.noalias() = data.rotation[p] * d.placement_rotation;
-      origin.noalias() = data.rotation[p] * d.placement_translation;
-      origin += data.position[p];
+      if (t.identity_placement_rotation)
+        r0 = data.rotation[p];
+      else
+        r0.noalias() = data.rotation[p] * d.placement_rotation;
+      if (t.zero_placement_translation) {
+        origin = data.position[p];
+      } else {
+        origin.noalias() = data.rotation[p] * d.placement_translation;
+        origin += data.position[p];
+      }
     }
-    const Eigen::Vector3d axis = r0 * d.axis;
+    const Eigen::Vector3d axis = t.coordinate_axis >= 0 ? Eigen::Vector3d(r0.col(t.coordinate_axis))
+                                                        : Eigen::Vector3d(r0 * d.axis);
     Vector6d& s = data.motion_subspace[i];
     if (d.type == JointType::kRevolute) {
-      rotateAboutAxis(r0, d.axis, q[i], data.rotation[i]);
+      rotateAboutAxis(r0, d.axis, t.coordinate_axis, q[i], data.rotation[i]);
       s.head<3>() = axis;
       s.tail<3>() = origin.cross(axis);
     } else {
@@ -57,7 +64,7 @@ void kinematicsPass(const RobotModel& model, RobotData& data, ConstVectorRef q) 
 
     SpatialInertia& in = data.inertia[i];
     in.mass = d.mass;
-    if (d.mass == 0.0 && d.inertia_com.isZero(0.0)) {
+    if (!t.has_inertia) {
       in.first_moment.setZero();
       in.rotational.setZero();
       continue;
@@ -76,7 +83,10 @@ void velocityPass(const RobotModel& model, RobotData& data, ConstVectorRef v) {
       data.velocity[i] = data.motion_subspace[i] * v[i];
     else
       data.velocity[i] = data.velocity[p] + data.motion_subspace[i] * v[i];
-    data.momentum[i] = data.inertia[i].apply(data.velocity[i]);
+    if (model.traits(i).has_inertia)
+      data.momentum[i] = data.inertia[i].apply(data.velocity[i]);
+    else
+      data.momentum[i].setZero();
   }
 }
 
@@ -91,13 +101,14 @@ void accelerationPass(const RobotModel& model, RobotData& data, const ConstVecto
     Vector6d& acc = data.acceleration[i];
     acc = p < 0 ? root : data.acceleration[p];
     if (a) acc += s * (*a)[i];
+    if (v) acc += crossMotion(data.velocity[i], s) * (*v)[i];
     Vector6d& f = data.subtree_force[i];
-    if (v) {
-      acc += crossMotion(data.velocity[i], s) * (*v)[i];
+    if (!model.traits(i).has_inertia)
+      f.setZero();  // I A + V x* I V with I = 0
+    else if (v)
       f = data.inertia[i].apply(acc) + crossForce(data.velocity[i], data.momentum[i]);
-    } else {
+    else
       f = data.inertia[i].apply(acc);
-    }
   }
   for (int i = nv - 1; i >= 0; --i) {
     const int p = model.dof(i).parent;
@@ -113,7 +124,7 @@ void compositePass(const RobotModel& model, RobotData& data, bool with_rates) {
     data.subtree_inertia[i] = data.inertia[i];
     if (with_rates) {
       data.subtree_momentum[i] = data.momentum[i];
-      if (data.inertia[i].mass == 0.0 && data.inertia[i].rotational.isZero(0.0))
+      if (!model.traits(i).has_inertia)
         data.subtree_inertia_rate[i].setZero();
       else
         data.subtree_inertia_rate[i] = inertiaRate(data.inertia[i], data.velocity[i]);

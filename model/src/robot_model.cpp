@@ -42,8 +42,18 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
   nv_ = static_cast<int>(d_.dofs.size());
   if (nv_ == 0) fail("no degrees of freedom");
   if (!d_.gravity.allFinite()) fail("non-finite gravity");
-  for (int i = 0; i < nv_; ++i)
-    checkDof(d_.dofs[i], i);
+  for (int i = 0; i < nv_; ++i) {
+    const DofDescription& d = d_.dofs[i];
+    checkDof(d, i);
+    DofTraits t;
+    t.has_inertia = !(d.mass == 0.0 && d.inertia_com.isZero(0.0));
+    t.identity_placement_rotation = d.placement_rotation == Eigen::Matrix3d::Identity();
+    t.zero_placement_translation = d.placement_translation.isZero(0.0);
+    for (int a = 0; a < 3; ++a)
+      if (d.axis[a] == 1.0 && d.axis[(a + 1) % 3] == 0.0 && d.axis[(a + 2) % 3] == 0.0)
+        t.coordinate_axis = a;
+    traits_.push_back(t);
+  }
   for (const auto& f : d_.frames) {
     if (f.parent_dof < -1 || f.parent_dof >= nv_) fail("frame '" + f.name + "': bad parent dof");
     if (!finite(f.rotation) || !finite(f.translation)) fail("frame '" + f.name + "': non-finite");

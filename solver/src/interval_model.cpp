@@ -15,7 +15,9 @@ IntervalWorkspace::IntervalWorkspace(int nx, int nu)
       p4(nx, nx),
       psi(nx, nx),
       bd_sub(nx, nu),
-      bd_acc(nx, nu) {}
+      bd_acc(nx, nu),
+      phi_sub(nx, nx),
+      gamma_sub(nx, nu) {}
 
 namespace {
 
@@ -98,23 +100,49 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     return !x_next || rk4Integrate(f, data, t, x, u, h, substeps, w.rk4, *x_next);
   }
   if (method == Linearization::kMidpointRk4) {
+    // Per substep i: (A_i, B_i) at its midpoint, the Jacobians (Phi_i, Gamma_i) of RK4 on that
+    // linear system, and ad <- Phi_i ad, bd <- Phi_i bd + Gamma_i. A substep stiff for one
+    // linearization (the bound squares only until it decides both this and the caller's
+    // question) sends the interval to the exact Jacobians.
+    const int n = std::max(1, substeps);
+    const double hs = h / n;
+    const double limit = midpointStiffnessLimit(h, n);
+    const double enough = stiffness ? std::min(limit, std::max(stiffness_enough, 0.0)) : limit;
+    double rho = 0.0;
+    bool stiff = false;
+    const auto substep_model = [&](int i) {
+      const double rho_i = spectralRadiusBound(w.a_c, w, enough);
+      rho = std::max(rho, rho_i);
+      if (rho_i > limit) stiff = true;
+      if (stiff) return true;  // the exact Jacobians replace ad, bd: only the end state matters
+      if (i == 0) return rk4JacobiansOfLinear(w.a_c, w.b_c, hs, 1, w, ad, bd);
+      if (!rk4JacobiansOfLinear(w.a_c, w.b_c, hs, 1, w, w.phi_sub, w.gamma_sub)) return false;
+      w.rk4.acc_x.noalias() = w.phi_sub * ad;
+      ad = w.rk4.acc_x;
+      w.rk4.acc_u.noalias() = w.phi_sub * bd;
+      bd = w.rk4.acc_u + w.gamma_sub;
+      return true;
+    };
+    bool ok = true;
     if (x_mid && !x_next) {
-      if (!f.linearize(data, rk4MidpointTime(t, h, substeps), *x_mid, u, w.xdot, w.a_c, w.b_c) ||
-          !w.a_c.allFinite() || !w.b_c.allFinite())
-        return false;
-    } else if (!rk4IntegrateLinearizingMidpoint(f, data, t, x, u, h, substeps, w.rk4, x_next, w.a_c,
-                                                w.b_c)) {
-      return false;
+      for (int i = 0; ok && i < n; ++i)
+        ok = f.linearize(data, rk4SubstepMidpointTime(t, h, n, i), x_mid[i], u, w.xdot, w.a_c,
+                         w.b_c) &&
+             w.a_c.allFinite() && w.b_c.allFinite() && substep_model(i);
+    } else {
+      ok = rk4IntegrateThroughMidpoints(
+          f, data, t, x, u, h, n, w.rk4, x_next,
+          [&](int i, double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
+            if (stiff) return f.flow(data, ts, xs, u, k);  // the rest is only for the end state
+            return f.linearize(data, ts, xs, u, k, w.a_c, w.b_c) && w.a_c.allFinite() &&
+                   w.b_c.allFinite() && substep_model(i);
+          });
     }
-    // stiff for its substeps: the exact Jacobians instead (the bound squares only until it
-    // decides both this and the caller's question)
-    const double limit = midpointStiffnessLimit(h, substeps);
-    const double rho = spectralRadiusBound(
-        w.a_c, w, stiffness ? std::min(limit, std::max(stiffness_enough, 0.0)) : limit);
+    if (!ok) return false;
     if (stiffness) *stiffness = rho;
-    if (rho <= limit) return rk4JacobiansOfLinear(w.a_c, w.b_c, h, substeps, w, ad, bd);
+    if (!stiff) return ad.allFinite() && bd.allFinite();
     Eigen::VectorXd& end = x_next ? *x_next : w.xdot;
-    return rk4IntegrateDerivatives(f, data, t, x, u, h, substeps, w.rk4, end, ad, bd);
+    return rk4IntegrateDerivatives(f, data, t, x, u, h, n, w.rk4, end, ad, bd);
   }
   if (exactRk4Jacobians(method, substeps)) {
     Eigen::VectorXd& end = x_next ? *x_next : w.xdot;

@@ -90,8 +90,11 @@ void OcpSolver::adaptSubsteps(bool from_stiffness) {
                       : max_substeps_[k];
     substeps_[k] = n;
     substep_weights_[k] = n;
-    // dynamics derivative evaluations of the interval model
-    weights_[k] = exactRk4Jacobians(intervalMethod(k), n) ? 4.0 * n : 1.5 + n;
+    // dynamics derivative evaluations of the interval model (a flow counts about a third)
+    const Linearization method = intervalMethod(k);
+    weights_[k] = exactRk4Jacobians(method, n)            ? 4.0 * n
+                  : method == Linearization::kMidpointRk4 ? 2.0 * n
+                                                          : 1.5 + n;
   }
 }
 

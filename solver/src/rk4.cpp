@@ -88,68 +88,16 @@ bool rk4Integrate(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp
   return true;
 }
 
-namespace {
-
-// Composite RK4 whose midpoint stage (rk4.h) is evaluated by at_mid(ts, xs, k) instead of flow;
-// stops after it when x_next is null.
-template <class AtMidpoint>
-bool rk4WithMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
-                     ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, int substeps,
-                     Rk4Workspace& w, Eigen::VectorXd* x_next, AtMidpoint&& at_mid) {
-  const int n = std::max(1, substeps);
-  const double hs = h / n;
-  const int mid = n / 2, mid_stage = n % 2 == 0 ? 1 : 2;
-  const auto eval = [&](int i, int stage, double ts, const Eigen::VectorXd& xs,
-                        Eigen::VectorXd& k) {
-    return i == mid && stage == mid_stage ? at_mid(ts, xs, k) : f.flow(data, ts, xs, u, k);
-  };
-  w.x_sub = x;
-  for (int i = 0; i < n; ++i) {
-    const double ti = t + i * hs;
-    if (!eval(i, 1, ti, w.x_sub, w.k1)) return false;
-    w.xs = w.x_sub + 0.5 * hs * w.k1;
-    if (!eval(i, 2, ti + 0.5 * hs, w.xs, w.k2)) return false;
-    if (!x_next && i == mid) return true;
-    w.xs = w.x_sub + 0.5 * hs * w.k2;
-    if (!f.flow(data, ti + 0.5 * hs, w.xs, u, w.k3)) return false;
-    w.xs = w.x_sub + hs * w.k3;
-    if (!f.flow(data, ti + hs, w.xs, u, w.k4)) return false;
-    w.x_sub = w.x_sub + (hs / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
-    if (!w.x_sub.allFinite()) return false;
-  }
-  *x_next = w.x_sub;
-  return true;
-}
-
-}  // namespace
-
-double rk4MidpointTime(double t, double h, int substeps) {
-  const int n = std::max(1, substeps);
-  const double hs = h / n;
-  const double ti = t + (n / 2) * hs;  // as rk4WithMidpoint computes it
-  return n % 2 == 0 ? ti : ti + 0.5 * hs;
-}
-
-bool rk4IntegrateLinearizingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
-                                     ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
-                                     int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
-                                     ocp::MatrixRef a, ocp::MatrixRef b) {
-  const bool ok = rk4WithMidpoint(f, data, t, x, u, h, substeps, w, x_next,
-                                  [&](double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
-                                    return f.linearize(data, ts, xs, u, k, a, b);
-                                  });
-  return ok && a.allFinite() && b.allFinite();
-}
-
-bool rk4IntegrateRecordingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
-                                   ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
-                                   int substeps, Rk4Workspace& w, Eigen::VectorXd& x_next,
-                                   Eigen::VectorXd& x_mid) {
-  return rk4WithMidpoint(f, data, t, x, u, h, substeps, w, &x_next,
-                         [&](double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
-                           x_mid = xs;
-                           return f.flow(data, ts, xs, u, k);
-                         });
+bool rk4IntegrateRecordingMidpoints(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                                    ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
+                                    int substeps, Rk4Workspace& w, Eigen::VectorXd& x_next,
+                                    Eigen::VectorXd* x_mid) {
+  return rk4IntegrateThroughMidpoints(
+      f, data, t, x, u, h, substeps, w, &x_next,
+      [&](int i, double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
+        x_mid[i] = xs;
+        return f.flow(data, ts, xs, u, k);
+      });
 }
 
 bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,

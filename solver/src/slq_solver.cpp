@@ -13,11 +13,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 SlqSolver::SlqSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
                      SolverSettings settings)
-    : OcpSolver(problem, std::move(grid), settings),
-      xt_(x_),
-      ut_(u_),
-      x_mid_(u_.size(), x_[0]),
-      dx_(x_[0]) {}
+    : OcpSolver(problem, std::move(grid), settings), xt_(x_), ut_(u_), dx_(x_[0]) {
+  for (int k = 0; k < n_; ++k)
+    x_mid_.emplace_back(max_substeps_[k], x_[0]);
+}
 
 double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
                           std::atomic<int>* ready, bool* modeled) {
@@ -36,9 +35,9 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
     cost += grid_.steps[k] * ocp::runningCost(problem_, w.data, ref, t_[k], xt_[k], ut_[k]);
     const bool stepped =
         modeled  ? linearizeOne(w, k, xt_, ut_, ref, &xt_[k + 1])
-        : record ? rk4IntegrateRecordingMidpoint(*problem_.dynamics, *w.data.dynamics, t_[k],
-                                                 xt_[k], ut_[k], grid_.steps[k], substeps_[k],
-                                                 w.interval.rk4, xt_[k + 1], x_mid_[k])
+        : record ? rk4IntegrateRecordingMidpoints(*problem_.dynamics, *w.data.dynamics, t_[k],
+                                                  xt_[k], ut_[k], grid_.steps[k], substeps_[k],
+                                                  w.interval.rk4, xt_[k + 1], x_mid_[k].data())
                  : rk4Integrate(*problem_.dynamics, *w.data.dynamics, t_[k], xt_[k], ut_[k],
                                 grid_.steps[k], substeps_[k], w.interval.rk4, xt_[k + 1]);
     if (record) ready->store(k + 1, std::memory_order_release);  // and x_mid_[k]
@@ -77,7 +76,7 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
          k = next.fetch_add(1, std::memory_order_relaxed)) {
       while (ready.load(std::memory_order_acquire) <= k)
         WorkerPool::relax();
-      if (!linearizeOne(w, k, xt_, ut_, ref, nullptr, &x_mid_[k])) w.ok = false;
+      if (!linearizeOne(w, k, xt_, ut_, ref, nullptr, x_mid_[k].data())) w.ok = false;
     }
   };
   pool_.parallelFor(pool_.threads(), body);

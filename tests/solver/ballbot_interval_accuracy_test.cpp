@@ -60,10 +60,12 @@ TEST(BallbotInterval, AdaptiveSubstepsKeepTheTailIntervalAccurate) {
 }
 
 // The one-derivative interval models against the exact RK4 Jacobians of the same interval, at
-// the same (hard-accelerating: |A| up to 800 1/s) states: on the first interval of the shipped
-// grid (20 ms) the midpoint linearization is several times closer than the start node's in ad,
-// closer in bd, and gives the same end state; on the last (63 ms) these states are stiff for
-// one linearization (rho h > kMidpointStiffness) and kMidpointRk4 takes the exact Jacobians.
+// the same (hard-accelerating: |A| up to 800 1/s, rho about 11.5 1/s) states: on the first and
+// the last interval of the shipped grid (20 and 63 ms, one substep) the midpoint linearization
+// is several times closer than the start node's in ad, closer in bd, and gives the same end
+// state; its error grows as h^3 (2.1e-2 to 2.6e-1 in ad). On a 300 ms interval these states
+// are stiff for one linearization (rho h > kMidpointStiffness) and kMidpointRk4 takes the exact
+// Jacobians.
 TEST(BallbotInterval, MidpointLinearizationIsCloserThanTheStartNodes) {
   testing::PlanningModel pm;
   const ocp::RobotDynamics f(pm.robot);
@@ -71,7 +73,7 @@ TEST(BallbotInterval, MidpointLinearizationIsCloserThanTheStartNodes) {
   const int nx = f.nx(), nu = f.nu();
   IntervalWorkspace w(nx, nu);
   testing::RandomState rs(22);
-  for (double h : {0.02, 0.0628}) {
+  for (double h : {0.02, 0.0628, 0.3}) {
     double mid_a = 0.0, mid_b = 0.0, node_a = 0.0, node_b = 0.0;
     const auto relative = [](const Eigen::MatrixXd& m, const Eigen::MatrixXd& ref) {
       return (m - ref).norm() / ref.norm();
@@ -102,6 +104,10 @@ TEST(BallbotInterval, MidpointLinearizationIsCloserThanTheStartNodes) {
       EXPECT_GT(mid_a, 0.0);
       EXPECT_LT(mid_a, 0.25 * node_a);  // 2.1e-2 against 2.7e-1
       EXPECT_LT(mid_b, 0.5 * node_b);   // 3.2e-3 against 1.6e-2
+    } else if (h < 0.1) {
+      EXPECT_GT(mid_a, 0.0);
+      EXPECT_LT(mid_a, 0.25 * node_a);  // 2.6e-1 against 2.1
+      EXPECT_LT(mid_b, 0.8 * node_b);   // 1.1e-1 against 1.6e-1
     } else {
       EXPECT_EQ(mid_a, 0.0);
       EXPECT_EQ(mid_b, 0.0);

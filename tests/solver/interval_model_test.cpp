@@ -130,22 +130,43 @@ TEST(IntervalModel, MidpointRk4IsThirdOrderOnANonlinearPendulum) {
   }
 }
 
-// Where the midpoint Jacobian is stiff for the substeps (rho h_substep > kMidpointStiffness: the
-// pendulum's rho is about 2 1/s, here over 0.5 s), kMidpointRk4 takes the exact RK4 Jacobians.
+// Where a substep's midpoint Jacobian is stiff (rho h_substep > kMidpointStiffness: the
+// pendulum's rho is about 2 1/s, here over 3 s), kMidpointRk4 takes the exact RK4 Jacobians.
 TEST(IntervalModel, MidpointRk4TakesTheExactJacobiansWhereStiff) {
   const PendulumDynamics f;
   const Eigen::Vector2d x(2.0, 1.5);
   const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
   for (int substeps : {1, 2}) {
-    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.5, substeps);
-    const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 0.5, substeps);
+    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 3.0, substeps);
+    const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 3.0, substeps);
     EXPECT_EQ(mid.ad, exact.ad) << substeps;
     EXPECT_EQ(mid.bd, exact.bd) << substeps;
     EXPECT_EQ(mid.end, exact.end) << substeps;
   }
-  const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 0.5, 8);  // 62.5 ms substeps
-  const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 0.5, 8);
+  const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 3.0, 8);  // 375 ms substeps
+  const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 3.0, 8);
   EXPECT_GT((mid.ad - exact.ad).cwiseAbs().maxCoeff(), 0.0);  // the midpoint model again
+}
+
+// A substepped interval's midpoint model is the product of its substeps' own: each substep is
+// linearized at its midpoint (not the whole interval at the interval's), ad = Phi_2 Phi_1 and
+// bd = Phi_2 Gamma_1 + Gamma_2, computed here from two one-substep intervals chained by hand.
+TEST(IntervalModel, MidpointRk4LinearizesEverySubstepAtItsMidpoint) {
+  const PendulumDynamics f;
+  const Eigen::Vector2d x(2.0, 1.5);
+  const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
+  const double h = 0.4, hs = 0.2;
+  const Jacobians whole = model(f, Linearization::kMidpointRk4, x, u, h, 2);
+  const Jacobians first = model(f, Linearization::kMidpointRk4, x, u, hs, 1);
+  const auto data = f.createData();
+  IntervalWorkspace w(2, 1);
+  Eigen::VectorXd end(2);
+  Eigen::MatrixXd ad2(2, 2), bd2(2, 1);
+  ASSERT_TRUE(linearizeInterval(f, *data, Linearization::kMidpointRk4, hs, first.end, u, hs, 1, w,
+                                &end, ad2, bd2));
+  EXPECT_EQ(whole.end, end);
+  EXPECT_LT((whole.ad - ad2 * first.ad).norm(), 1e-14);
+  EXPECT_LT((whole.bd - (ad2 * first.bd + bd2)).norm(), 1e-14);
 }
 
 TEST(IntervalModel, StiffnessBoundLiesJustAboveTheSpectralRadius) {

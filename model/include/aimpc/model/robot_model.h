@@ -81,6 +81,15 @@ struct RobotDescription {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // [m/s^2], world frame
 };
 
+// What the recursions may skip for one dof, derived from its description at construction
+// (exact comparisons: a shortcut is taken only where it changes no bit of the result).
+struct DofTraits {
+  bool has_inertia = true;                   // mass or rotational inertia attached
+  bool identity_placement_rotation = false;  // placement_rotation == I
+  bool zero_placement_translation = false;   // placement_translation == 0
+  int coordinate_axis = -1;                  // 0, 1 or 2 when axis is that unit vector, else -1
+};
+
 // The validated, immutable model. Construction throws std::invalid_argument naming the culprit
 // (dof, frame or input by name) when the description is inconsistent.
 class RobotModel {
@@ -93,6 +102,7 @@ class RobotModel {
   int nx() const { return 2 * nv_; }
 
   const DofDescription& dof(int i) const { return d_.dofs[i]; }
+  const DofTraits& traits(int i) const { return traits_[i]; }
   const std::vector<DofDescription>& dofs() const { return d_.dofs; }
   const FrameDescription& frame(int i) const { return d_.frames[i]; }
   int nframes() const { return static_cast<int>(d_.frames.size()); }
@@ -117,6 +127,7 @@ class RobotModel {
 
  private:
   RobotDescription d_;
+  std::vector<DofTraits> traits_;
   int nv_ = 0;
   Eigen::Matrix3d wheel_axes_ = Eigen::Matrix3d::Zero();
 };

@@ -58,7 +58,8 @@ struct SpatialInertia {
   }
 
   // Momentum of the body moving with spatial velocity m: (I_O w + h x v, m v - h x w).
-  Vector6d apply(const Vector6d& motion) const {
+  // (always inlined: g++ kept it out of line in the recursions' loops, a call per body)
+  [[gnu::always_inline]] Vector6d apply(const Vector6d& motion) const {
     Vector6d r;
     const auto w = motion.head<3>(), v = motion.tail<3>();
     r.head<3>() = rotational * w + first_moment.cross(v);

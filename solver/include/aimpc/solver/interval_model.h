@@ -14,21 +14,21 @@
 //                     interval instead of 4 per substep; it neglects how A and B change across
 //                     the stages (an O(h^2) error in ad, bd; the end state F stays composite
 //                     RK4 of the nonlinear dynamics). Stable where RK4 is.
-//   kMidpointRk4:     the same Jacobians of RK4 on a linear system, but with (A, B) taken at the
-//                     interval's midpoint t + h/2 on its RK4 trajectory: the linearization
-//                     replaces the flow of the RK4 stage there (rk4.h), so an interval costs
-//                     one dynamics derivative and 4 n - 1 flows, its end state included. The
-//                     midpoint cancels the first-order change of A and B across the interval:
-//                     the error in ad, bd is O(h^3) (Magnus: h A(t + h/2) is the integral of A
-//                     to O(h^3)) instead of kNodeRk4's O(h^2). Where the midpoint Jacobian's
-//                     stiffness bound rho exceeds kMidpointStiffness / h_substep, A changes
-//                     too much within a substep for one linearization (an identified stuck door
-//                     destabilized the rollout's feedback in `aimpc bench faults`): that
-//                     interval takes the exact RK4 Jacobians (the midpoint's one derivative is
-//                     then extra work).
+//   kMidpointRk4:     the same Jacobians of RK4 on a linear system, but per RK4 substep, with
+//                     (A_i, B_i) taken at substep i's midpoint t_i + hs/2 on its RK4 trajectory
+//                     (its stage 2): the linearization replaces the flow of that stage (rk4.h),
+//                     so a substep costs one dynamics derivative and 3 flows, the end state
+//                     included; over the substeps ad = Phi_n ... Phi_1 and bd = sum_i
+//                     (Phi_n ... Phi_{i+1}) Gamma_i. The midpoint cancels the first-order change
+//                     of A and B across the substep: the error in ad, bd is O(h^3) (Magnus:
+//                     hs A(t_i + hs/2) is the integral of A to O(hs^3)) instead of kNodeRk4's
+//                     O(h^2). Where a substep's stiffness bound rho exceeds kMidpointStiffness /
+//                     hs, A changes too much within it for one linearization: that interval takes
+//                     the exact RK4 Jacobians (the midpoint's derivatives are then extra work).
 // With `stiffness` not null it also receives rho >= the spectral radius [1/s] of the continuous
 // Jacobian df/dx at a point of the interval (the start node for kNodeExponential on substepped
-// intervals and kNodeRk4, the midpoint for kMidpointRk4, the last RK4 stage otherwise), by
+// intervals and kNodeRk4, the largest over the substeps' midpoints for kMidpointRk4, the last
+// RK4 stage otherwise), by
 // Gelfand's bound |A^k|_1^(1/k) for k = 2, 4, 8 (squarings; at k = 8 within 4 % of the largest
 // |lambda| on the ballbot, whose Gershgorin bound is 13 times too large): the fastest mode that
 // explicit RK4 must resolve
@@ -57,6 +57,7 @@ struct IntervalWorkspace {
   ZohWorkspace zoh;
   Eigen::MatrixXd p2, p4;  // powers of A for the stiffness bound; Horner scratch
   Eigen::MatrixXd psi, bd_sub, bd_acc;
+  Eigen::MatrixXd phi_sub, gamma_sub;  // kMidpointRk4: one substep's Jacobians
 };
 
 // |A^k|_1^(1/k) >= max |lambda_i(A)| (A square), k = 2, 4, 8 in turn until it is <= enough
@@ -72,11 +73,14 @@ bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c
 // Whether the square A has the second-order form [0 I; * *] (blocks nx / 2; exact zeros, ones).
 bool isSecondOrder(const Eigen::MatrixXd& a);
 
-// kMidpointRk4 takes the exact RK4 Jacobians on an interval whose midpoint Jacobian bound rho
-// [1/s] exceeds kMidpointStiffness / h_substep [-]. 1 lost `bench faults`' stuck door, 0.5 meets
-// every target of `bench paper` and `bench faults`; the ballbot's own modes (rho about 9-12 1/s)
-// stay below it on intervals up to about 45 ms.
-inline constexpr double kMidpointStiffness = 0.5;
+// kMidpointRk4 takes the exact RK4 Jacobians on an interval where a substep's midpoint Jacobian
+// bound rho [1/s] exceeds kMidpointStiffness / h_substep [-]. Adaptive substeps keep rho
+// h_substep <= 1 up to the substeps max_integration_step allows; beyond, a one-substep interval
+// of MIAC's identified door (rho h up to about 2) keeps the midpoint model. With one
+// linearization per substep 2 meets every target of `bench paper` and `bench faults` (as 1
+// does); one linearization for a whole substepped interval needed 0.5 (at 1 `bench faults`'
+// stuck door touched the frame). Below RK4's stability limit of 2.785.
+inline constexpr double kMidpointStiffness = 2.0;
 // That limit [1/s] for an interval h [s] of `substeps` substeps.
 inline double midpointStiffnessLimit(double h, int substeps) {
   return kMidpointStiffness * std::max(1, substeps) / h;
@@ -104,9 +108,9 @@ inline double oneSubstepStiffness(double h) {
 }
 
 // Writes ad, bd and, when x_next is not null, F(x, u) into it. kMidpointRk4 without x_next
-// linearizes at x_mid when given (the midpoint state rk4IntegrateRecordingMidpoint stored)
-// instead of integrating to the midpoint. Returns false when the dynamics
-// fail or a result is not finite.
+// linearizes at x_mid[0 .. substeps - 1] when given (the substeps' midpoint states that
+// rk4IntegrateRecordingMidpoints stored) instead of integrating to them. Returns false when the
+// dynamics fail or a result is not finite.
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,

@@ -127,7 +127,8 @@ class OcpSolver {
   // x_next (N, may be null) receives F(x_k, u_k). False when a value is not finite.
   bool linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next);
   // Interval k of linearize() at (x[k], u[k]) on worker w (a_[k], b_[k], q_[k]; stiffness_[k]
-  // when adaptive); false when a value is not finite. linearizeTerminal: qf_ at x_end.
+  // when adaptive); false when a value is not finite. x_mid: the substeps' midpoint states for
+  // midpoint_rk4 (linearizeInterval). linearizeTerminal: qf_ at x_end.
   bool linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd>& x,
                     const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
                     Eigen::VectorXd* x_next, const Eigen::VectorXd* x_mid = nullptr);

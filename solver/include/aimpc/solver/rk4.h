@@ -49,22 +49,50 @@ bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, do
                              ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h, int substeps,
                              Rk4Workspace& w, ocp::VectorRef x_next, ocp::MatrixRef ad,
                              ocp::MatrixRef bd);
-// Composite RK4 whose stage at the interval's midpoint t + h/2 is evaluated with f.linearize():
-// a (nx x nx) = df/dx and b (nx x nu) = df/du there, on the RK4 trajectory (stage 2 of substep
-// (n - 1) / 2 for odd n, stage 1 of substep n / 2 for even n). With x_next it integrates to the
-// end (the same x_next as rk4Integrate, bit for bit: a Dynamics' linearize() gives flow()'s
-// xdot); without, it stops at the midpoint.
-bool rk4IntegrateLinearizingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
-                                     ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
-                                     int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
-                                     ocp::MatrixRef a, ocp::MatrixRef b);
-// rk4Integrate (the same x_next, bit for bit) that also stores the state of that midpoint stage
-// into x_mid (nx), at the time rk4MidpointTime(t, h, substeps), so that another thread can
-// linearize there without integrating to it.
-bool rk4IntegrateRecordingMidpoint(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
-                                   ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
-                                   int substeps, Rk4Workspace& w, Eigen::VectorXd& x_next,
-                                   Eigen::VectorXd& x_mid);
-double rk4MidpointTime(double t, double h, int substeps);
+// Composite RK4 whose stage 2 of every substep i (its midpoint: time t + i hs + hs/2, state
+// x_i + hs/2 k1) is evaluated by at_midpoint(i, ts, xs, k) -> bool instead of f.flow(); the
+// callback writes f(ts, xs, u) into k (e.g. with f.linearize(), whose xdot is flow()'s: the end
+// state is then rk4Integrate's, bit for bit). With x_next it integrates to the end; without, it
+// stops after the last substep's midpoint. False when f or the callback fails or a state is not
+// finite.
+template <class AtMidpoint>
+bool rk4IntegrateThroughMidpoints(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                                  ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
+                                  int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
+                                  AtMidpoint&& at_midpoint) {
+  const int n = substeps < 1 ? 1 : substeps;
+  const double hs = h / n;
+  w.x_sub = x;
+  for (int i = 0; i < n; ++i) {
+    const double ti = t + i * hs;
+    if (!f.flow(data, ti, w.x_sub, u, w.k1)) return false;
+    w.xs = w.x_sub + 0.5 * hs * w.k1;
+    if (!at_midpoint(i, ti + 0.5 * hs, w.xs, w.k2)) return false;
+    if (!x_next && i == n - 1) return true;
+    w.xs = w.x_sub + 0.5 * hs * w.k2;
+    if (!f.flow(data, ti + 0.5 * hs, w.xs, u, w.k3)) return false;
+    w.xs = w.x_sub + hs * w.k3;
+    if (!f.flow(data, ti + hs, w.xs, u, w.k4)) return false;
+    w.x_sub = w.x_sub + (hs / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
+    if (!w.x_sub.allFinite()) return false;
+  }
+  *x_next = w.x_sub;
+  return true;
+}
+
+// rk4Integrate (the same x_next, bit for bit) that also stores the midpoint state of every
+// substep i into x_mid[i] (x_mid: an array of `substeps` vectors of size nx), at the time
+// rk4SubstepMidpointTime(t, h, substeps, i), so that another thread can linearize there
+// without integrating to it.
+bool rk4IntegrateRecordingMidpoints(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
+                                    ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
+                                    int substeps, Rk4Workspace& w, Eigen::VectorXd& x_next,
+                                    Eigen::VectorXd* x_mid);
+// t + i hs + hs / 2 [s], computed as rk4IntegrateThroughMidpoints does (hs = h / substeps).
+inline double rk4SubstepMidpointTime(double t, double h, int substeps, int i) {
+  const double hs = h / (substeps < 1 ? 1 : substeps);
+  const double ti = t + i * hs;
+  return ti + 0.5 * hs;
+}
 
 }  // namespace aimpc::solver

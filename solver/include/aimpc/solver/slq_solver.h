@@ -41,8 +41,9 @@ class SlqSolver final : public OcpSolver {
   double rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref, bool& linearized,
                              SolverTimings& timings);
   std::vector<Eigen::VectorXd> xt_, ut_;
-  // midpoint_rk4 with worker threads: each interval's midpoint state, from the rollout
-  std::vector<Eigen::VectorXd> x_mid_;
+  // midpoint_rk4 with worker threads: the midpoint state of each substep of each interval (up to
+  // its most substeps), from the rollout
+  std::vector<std::vector<Eigen::VectorXd>> x_mid_;
   Eigen::VectorXd dx_;  // the rollout's x - x_k (worker 0's thread only)
 };
 
