@@ -54,6 +54,10 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
         t.coordinate_axis = a;
     traits_.push_back(t);
   }
+  ancestor_or_self_.assign(static_cast<size_t>(nv_) * nv_, 0);
+  for (int i = 0; i < nv_; ++i)
+    for (int k = i; k >= 0; k = d_.dofs[k].parent)
+      ancestor_or_self_[i * nv_ + k] = 1;
   for (const auto& f : d_.frames) {
     if (f.parent_dof < -1 || f.parent_dof >= nv_) fail("frame '" + f.name + "': bad parent dof");
     if (!finite(f.rotation) || !finite(f.translation)) fail("frame '" + f.name + "': non-finite");
@@ -105,11 +109,6 @@ int RobotModel::inputIndex(const std::string& name) const {
   return -1;
 }
 
-bool RobotModel::isAncestorOrSelf(int j, int i) const {
-  for (int k = i; k >= 0; k = d_.dofs[k].parent)
-    if (k == j) return true;
-  return false;
-}
 
 double RobotModel::totalMass() const {
   double m = 0.0;

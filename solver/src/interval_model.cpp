@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace aimpc::solver {
 
@@ -88,6 +89,38 @@ bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c
   return ad.allFinite() && bd.allFinite();
 }
 
+double rk4JacobiansOfLinearWithBound(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c,
+                                     double hs, IntervalWorkspace& w, double enough,
+                                     ocp::MatrixRef ad, ocp::MatrixRef bd) {
+  const Eigen::Index nv = a_c.rows() / 2;
+  const bool second_order = isSecondOrder(a_c) && (b_c.topRows(nv).array() == 0.0).all();
+  const auto norm = [](const Eigen::MatrixXd& p, double power) {
+    return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
+  };
+  // powers of A: A^2 (p2), A^3 (psi), A^4 (p4); the bound from A^2, A^4 and, if needed, A^8
+  scaledJacobianProduct(1.0, a_c, a_c, second_order, w.p2);
+  scaledJacobianProduct(1.0, a_c, w.p2, second_order, w.psi);
+  scaledJacobianProduct(1.0, a_c, w.psi, second_order, w.p4);
+  double rho = norm(w.p2, 2.0);
+  if (rho > enough) rho = norm(w.p4, 4.0);
+  if (rho > enough) {
+    w.phi_sub.noalias() = w.p4 * w.p4;
+    rho = norm(w.phi_sub, 8.0);
+  }
+  // Phi = I + X + X^2/2 + X^3/6 + X^4/24 and Psi = I + X/2 + X^2/6 + X^3/24 (X = hs A);
+  // Gamma = hs Psi B
+  const double h2 = hs * hs, h3 = h2 * hs, h4 = h3 * hs;
+  ad = hs * a_c + (h2 / 2.0) * w.p2 + (h3 / 6.0) * w.psi + (h4 / 24.0) * w.p4;
+  ad.diagonal().array() += 1.0;
+  w.phi_sub = (hs / 2.0) * a_c + (h2 / 6.0) * w.p2 + (h3 / 24.0) * w.psi;
+  w.phi_sub.diagonal().array() += 1.0;
+  if (second_order)
+    bd.noalias() = hs * w.phi_sub.rightCols(nv) * b_c.bottomRows(nv);
+  else
+    bd.noalias() = hs * w.phi_sub * b_c;
+  return ad.allFinite() && bd.allFinite() ? rho : std::numeric_limits<double>::quiet_NaN();
+}
+
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
                        double t, ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
                        int substeps, IntervalWorkspace& w, Eigen::VectorXd* x_next,
@@ -111,15 +144,17 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     double rho = 0.0;
     bool stiff = false;
     const auto substep_model = [&](int i) {
-      const double rho_i = spectralRadiusBound(w.a_c, w, enough);
+      // the first substep's Jacobians go straight into ad, bd; later ones are chained onto them
+      ocp::MatrixRef phi = i == 0 ? ad : ocp::MatrixRef(w.rk4.sub_a);
+      ocp::MatrixRef gamma = i == 0 ? bd : ocp::MatrixRef(w.gamma_sub);
+      const double rho_i = rk4JacobiansOfLinearWithBound(w.a_c, w.b_c, hs, w, enough, phi, gamma);
+      if (!(rho_i >= 0.0)) return false;  // NaN: not finite
       rho = std::max(rho, rho_i);
       if (rho_i > limit) stiff = true;
-      if (stiff) return true;  // the exact Jacobians replace ad, bd: only the end state matters
-      if (i == 0) return rk4JacobiansOfLinear(w.a_c, w.b_c, hs, 1, w, ad, bd);
-      if (!rk4JacobiansOfLinear(w.a_c, w.b_c, hs, 1, w, w.phi_sub, w.gamma_sub)) return false;
-      w.rk4.acc_x.noalias() = w.phi_sub * ad;
+      if (stiff || i == 0) return true;  // stiff: the exact Jacobians replace ad, bd
+      w.rk4.acc_x.noalias() = w.rk4.sub_a * ad;
       ad = w.rk4.acc_x;
-      w.rk4.acc_u.noalias() = w.phi_sub * bd;
+      w.rk4.acc_u.noalias() = w.rk4.sub_a * bd;
       bd = w.rk4.acc_u + w.gamma_sub;
       return true;
     };

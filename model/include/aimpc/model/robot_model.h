@@ -120,14 +120,15 @@ class RobotModel {
 
   // Wheel torque axes w_i = n_i x d_i in the base frame, as columns [unitless].
   const Eigen::Matrix3d& wheelAxes() const { return wheel_axes_; }
-  // True when dof j is i or an ancestor of i.
-  bool isAncestorOrSelf(int j, int i) const;
+  // True when dof j is i or an ancestor of i (a table lookup).
+  bool isAncestorOrSelf(int j, int i) const { return ancestor_or_self_[i * nv_ + j] != 0; }
   // Total mass [kg].
   double totalMass() const;
 
  private:
   RobotDescription d_;
   std::vector<DofTraits> traits_;
+  std::vector<char> ancestor_or_self_;  // nv x nv, row i: the dofs j on i's chain
   int nv_ = 0;
   Eigen::Matrix3d wheel_axes_ = Eigen::Matrix3d::Zero();
 };

@@ -70,6 +70,15 @@ double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w, doubl
 bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c, double h,
                           int substeps, IntervalWorkspace& w, ocp::MatrixRef ad, ocp::MatrixRef bd);
 
+// The same Jacobians for one substep hs [s] from the powers A^2, A^3, A^4 (three products,
+// blocked as rk4JacobiansOfLinear's) instead of Horner's form, so that the stiffness bound comes
+// with them: returns spectralRadiusBound(a_c, w, enough) (A^2 and A^4 are already there; A^8
+// costs one product more when needed), NaN when a result is not finite. The midpoint model's
+// substeps use it (equal to rk4JacobiansOfLinear to rounding).
+double rk4JacobiansOfLinearWithBound(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c,
+                                     double hs, IntervalWorkspace& w, double enough,
+                                     ocp::MatrixRef ad, ocp::MatrixRef bd);
+
 // Whether the square A has the second-order form [0 I; * *] (blocks nx / 2; exact zeros, ones).
 bool isSecondOrder(const Eigen::MatrixXd& a);
 
