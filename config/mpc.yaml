@@ -27,10 +27,11 @@ solver:
   threads: 1                 # worker threads for the interval models (and the SQP's line-search
                              # evaluations), in [1, 64] (1 = none)
   linearization: midpoint_rk4 # LQ model of an interval (solver/interval_model.h): midpoint_rk4
-                             # (one dynamics derivative per interval, at its midpoint on the RK4
-                             # trajectory, and the Jacobians of RK4 on that linear system: exact
-                             # for linear dynamics, O(h^3) otherwise; where that Jacobian is stiff
-                             # for a substep, rho h_substep > 0.5, the exact ones), exact_rk4 (the
+                             # (one dynamics derivative per RK4 substep, at the substep's midpoint
+                             # on the RK4 trajectory, and the Jacobians of RK4 on that linear
+                             # system: exact for linear dynamics, O(h^3) otherwise; where that
+                             # Jacobian is stiff for its substep, rho h_substep > 3, the exact
+                             # ones), exact_rk4 (the
                              # Jacobians of the composite RK4 step, 4 dynamics derivatives per
                              # substep), node_exponential (on the substepped tail intervals one
                              # linearization at the interval's start, e^{A h}; the one-substep

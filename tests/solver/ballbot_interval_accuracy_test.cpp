@@ -63,7 +63,7 @@ TEST(BallbotInterval, AdaptiveSubstepsKeepTheTailIntervalAccurate) {
 // the same (hard-accelerating: |A| up to 800 1/s, rho about 11.5 1/s) states: on the first and
 // the last interval of the shipped grid (20 and 63 ms, one substep) the midpoint linearization
 // is several times closer than the start node's in ad, closer in bd, and gives the same end
-// state; its error grows as h^3 (2.1e-2 to 2.6e-1 in ad). On a 300 ms interval these states
+// state; its error grows as h^3 (2.1e-2 to 2.6e-1 in ad). On a 500 ms interval these states
 // are stiff for one linearization (rho h > kMidpointStiffness) and kMidpointRk4 takes the exact
 // Jacobians.
 TEST(BallbotInterval, MidpointLinearizationIsCloserThanTheStartNodes) {
@@ -73,7 +73,7 @@ TEST(BallbotInterval, MidpointLinearizationIsCloserThanTheStartNodes) {
   const int nx = f.nx(), nu = f.nu();
   IntervalWorkspace w(nx, nu);
   testing::RandomState rs(22);
-  for (double h : {0.02, 0.0628, 0.3}) {
+  for (double h : {0.02, 0.0628, 0.5}) {
     double mid_a = 0.0, mid_b = 0.0, node_a = 0.0, node_b = 0.0;
     const auto relative = [](const Eigen::MatrixXd& m, const Eigen::MatrixXd& ref) {
       return (m - ref).norm() / ref.norm();

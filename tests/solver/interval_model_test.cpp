@@ -134,20 +134,20 @@ TEST(IntervalModel, MidpointRk4IsThirdOrderOnANonlinearPendulum) {
 }
 
 // Where a substep's midpoint Jacobian is stiff (rho h_substep > kMidpointStiffness: the
-// pendulum's rho is about 2 1/s, here over 3 s), kMidpointRk4 takes the exact RK4 Jacobians.
+// pendulum's rho is about 2 1/s, here over 6 s), kMidpointRk4 takes the exact RK4 Jacobians.
 TEST(IntervalModel, MidpointRk4TakesTheExactJacobiansWhereStiff) {
   const PendulumDynamics f;
   const Eigen::Vector2d x(2.0, 1.5);
   const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, 0.7);
   for (int substeps : {1, 2}) {
-    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 3.0, substeps);
-    const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 3.0, substeps);
+    const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 6.0, substeps);
+    const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 6.0, substeps);
     EXPECT_EQ(mid.ad, exact.ad) << substeps;
     EXPECT_EQ(mid.bd, exact.bd) << substeps;
     EXPECT_EQ(mid.end, exact.end) << substeps;
   }
-  const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 3.0, 8);  // 375 ms substeps
-  const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 3.0, 8);
+  const Jacobians exact = model(f, Linearization::kExactRk4, x, u, 6.0, 16);  // 375 ms substeps
+  const Jacobians mid = model(f, Linearization::kMidpointRk4, x, u, 6.0, 16);
   EXPECT_GT((mid.ad - exact.ad).cwiseAbs().maxCoeff(), 0.0);  // the midpoint model again
 }
 

@@ -84,12 +84,14 @@ bool isSecondOrder(const Eigen::MatrixXd& a);
 
 // kMidpointRk4 takes the exact RK4 Jacobians on an interval where a substep's midpoint Jacobian
 // bound rho [1/s] exceeds kMidpointStiffness / h_substep [-]. Adaptive substeps keep rho
-// h_substep <= 1 up to the substeps max_integration_step allows; beyond, a one-substep interval
-// of MIAC's identified door (rho h up to about 2) keeps the midpoint model. With one
-// linearization per substep 2 meets every target of `bench paper` and `bench faults` (as 1
-// does); one linearization for a whole substepped interval needed 0.5 (at 1 `bench faults`'
-// stuck door touched the frame). Below RK4's stability limit of 2.785.
-inline constexpr double kMidpointStiffness = 2.0;
+// h_substep <= 1 up to the substeps max_integration_step allows; beyond, on the one-substep
+// front intervals, MIAC's identified heavy door reaches rho h = 3 (at 2, 24-32 of its 40
+// intervals took the exact Jacobians at a 2 ms MPC period). With one linearization per substep
+// 3 meets every target of `bench paper` and `bench faults` (as 1 and 2 do); one linearization
+// for a whole substepped interval needed 0.5 (at 1 `bench faults`' stuck door touched the
+// frame). The rollout is the nonlinear RK4 whichever the model, so its stability (|lambda| h <
+// 2.785) is not this limit's concern.
+inline constexpr double kMidpointStiffness = 3.0;
 // That limit [1/s] for an interval h [s] of `substeps` substeps.
 inline double midpointStiffnessLimit(double h, int substeps) {
   return kMidpointStiffness * std::max(1, substeps) / h;
