@@ -34,25 +34,35 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
     return false;
   }
   detail::biasAndMassMatrix(model, data, q, v, with_derivative);
-  frameJacobians(model, data, e.frame, data.env_jacobian, data.env_jacobian_r);
-  data.env_j.noalias() = data.env_jacobian.transpose() * e.direction;
   const FramePose pose = framePose(model, data, e.frame);
+  framePointJacobian(model, data, e.frame, pose.translation, data.env_jacobian);
+  data.env_j.noalias() = data.env_jacobian.transpose() * e.direction;
   const Eigen::Vector3d bias_acceleration = frameBiasAcceleration(model, data, e.frame).linear;
   const double c = e.direction.dot(bias_acceleration);
   const double x = e.direction.dot(pose.translation), xdot = data.env_j.dot(v);
   const double lambda0 =
       e.mass * c + e.damping * xdot + e.stiffness * (x - e.equilibrium) + e.static_force;
-  // Mt into mass_matrix (dID/da of the augmented system).
-  data.mass_matrix.noalias() += e.mass * data.env_j * data.env_j.transpose();
+  // Mt into mass_matrix (dID/da of the augmented system): m j j^T + m_g (P J)^T (P J), and with
+  // P = I - v v^T, (P J)^T (P J) = J^T J - j j^T. Written out over the lower triangle: the 3-row
+  // products are too small for a matrix product to pay.
+  {
+    const int nv = model.nv();
+    const double* jp = data.env_jacobian.data();  // column-major 3 x nv
+    const double* jv = data.env_j.data();
+    const double outer = e.mass - e.guide_mass;
+    for (int c = 0; c < nv; ++c)
+      for (int r = c; r < nv; ++r) {
+        double add = outer * jv[r] * jv[c];
+        if (e.guide_mass > 0.0)
+          add += e.guide_mass * (jp[3 * r] * jp[3 * c] + jp[3 * r + 1] * jp[3 * c + 1] +
+                                 jp[3 * r + 2] * jp[3 * c + 2]);
+        data.mass_matrix(r, c) += add;
+        if (r != c) data.mass_matrix(c, r) += add;
+      }
+  }
   const Eigen::Vector3d pdot = data.env_jacobian * v;
   data.env_guide_force = across(e, e.guide_mass * bias_acceleration + e.guide_damping * pdot +
                                        e.guide_stiffness * (pose.translation - e.guide_anchor));
-  if (e.guide_mass > 0.0) {  // env_guide_dv holds P J here
-    data.env_guide_dv = data.env_jacobian;
-    for (int i = 0; i < model.nv(); ++i)
-      data.env_guide_dv.col(i) = across(e, data.env_guide_dv.col(i));
-    data.mass_matrix.noalias() += e.guide_mass * data.env_guide_dv.transpose() * data.env_guide_dv;
-  }
   if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
@@ -63,8 +73,10 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
   data.qdd -= lambda0 * data.env_j;
   detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
   data.env_lambda = lambda0 + e.mass * data.env_j.dot(data.qdd);
-  if (e.guide_mass > 0.0)
-    data.env_guide_force.noalias() += e.guide_mass * data.env_guide_dv * data.qdd;
+  if (e.guide_mass > 0.0) {
+    const Eigen::Vector3d jqdd = data.env_jacobian * data.qdd;
+    data.env_guide_force += e.guide_mass * across(e, jqdd);  // m_g P J qdd
+  }
   return data.qdd.allFinite();
 }
 

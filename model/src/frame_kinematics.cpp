@@ -11,14 +11,22 @@ FramePose framePose(const RobotModel& model, const RobotData& data, int frame) {
 
 void frameJacobians(const RobotModel& model, const RobotData& data, int frame,
                     Eigen::Ref<Eigen::MatrixXd> jp, Eigen::Ref<Eigen::MatrixXd> jr) {
-  jp.setZero();
   jr.setZero();
   const int parent = model.frame(frame).parent_dof;
-  if (parent < 0) return;
-  const Eigen::Vector3d p = framePose(model, data, frame).translation;
-  for (int j = parent; j >= 0; j = model.dof(j).parent) {
+  if (parent < 0) {
+    jp.setZero();
+    return;
+  }
+  framePointJacobian(model, data, frame, framePose(model, data, frame).translation, jp);
+  for (int j = parent; j >= 0; j = model.dof(j).parent)
+    jr.col(j) = data.motion_subspace[j].head<3>();
+}
+
+void framePointJacobian(const RobotModel& model, const RobotData& data, int frame,
+                        const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> jp) {
+  jp.setZero();
+  for (int j = model.frame(frame).parent_dof; j >= 0; j = model.dof(j).parent) {
     const Vector6d& s = data.motion_subspace[j];
-    jr.col(j) = s.head<3>();
     jp.col(j) = s.tail<3>() + s.head<3>().cross(p);
   }
 }

@@ -27,6 +27,9 @@ FramePose framePose(const RobotModel& model, const RobotData& data, int frame);
 // Jp, Jr must be 3 x nv; they are overwritten.
 void frameJacobians(const RobotModel& model, const RobotData& data, int frame,
                     Eigen::Ref<Eigen::MatrixXd> jp, Eigen::Ref<Eigen::MatrixXd> jr);
+// Jp alone (3 x nv, overwritten), at the frame origin p [m]: the caller's framePose translation.
+void framePointJacobian(const RobotModel& model, const RobotData& data, int frame,
+                        const Eigen::Vector3d& p, Eigen::Ref<Eigen::MatrixXd> jp);
 // Jdot v; requires forwardKinematics with v.
 FrameAcceleration frameBiasAcceleration(const RobotModel& model, const RobotData& data, int frame);
 
