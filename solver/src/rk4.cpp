@@ -33,15 +33,7 @@ int rk4Substeps(double h, double max_step) {
 
 bool rk4Step(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
              ocp::ConstVectorRef u, double h, Rk4Workspace& w, ocp::VectorRef x_next) {
-  if (!f.flow(data, t, x, u, w.k1)) return false;
-  w.xs = x + 0.5 * h * w.k1;
-  if (!f.flow(data, t + 0.5 * h, w.xs, u, w.k2)) return false;
-  w.xs = x + 0.5 * h * w.k2;
-  if (!f.flow(data, t + 0.5 * h, w.xs, u, w.k3)) return false;
-  w.xs = x + h * w.k3;
-  if (!f.flow(data, t + h, w.xs, u, w.k4)) return false;
-  x_next = x + (h / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
-  return x_next.allFinite();
+  return rk4Integrate(f, data, t, x, u, h, 1, w, x_next);
 }
 
 bool rk4StepDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
@@ -78,14 +70,11 @@ bool rk4StepDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double 
 bool rk4Integrate(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
                   ocp::ConstVectorRef u, double h, int substeps, Rk4Workspace& w,
                   ocp::VectorRef x_next) {
-  if (substeps <= 1) return rk4Step(f, data, t, x, u, h, w, x_next);
-  const double hs = h / substeps;
-  w.x_sub = x;
-  for (int i = 0; i < substeps; ++i) {
-    if (!rk4Step(f, data, t + i * hs, w.x_sub, u, hs, w, x_next)) return false;
-    w.x_sub = x_next;
-  }
-  return true;
+  return rk4IntegrateThroughMidpoints(
+      f, data, t, x, u, h, substeps, w, &x_next,
+      [&](int, double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
+        return f.flow(data, ts, xs, u, k);
+      });
 }
 
 bool rk4IntegrateRecordingMidpoints(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,

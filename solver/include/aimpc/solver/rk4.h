@@ -55,10 +55,12 @@ bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, do
 // state is then rk4Integrate's, bit for bit). With x_next it integrates to the end; without, it
 // stops after the last substep's midpoint. False when f or the callback fails or a state is not
 // finite.
-template <class AtMidpoint>
+// rk4Step and rk4Integrate are this loop with f.flow() at the midpoints. (Out: Eigen::VectorXd or
+// ocp::VectorRef.)
+template <class AtMidpoint, class Out>
 bool rk4IntegrateThroughMidpoints(const ocp::Dynamics& f, ocp::DynamicsData& data, double t,
                                   ocp::ConstVectorRef x, ocp::ConstVectorRef u, double h,
-                                  int substeps, Rk4Workspace& w, Eigen::VectorXd* x_next,
+                                  int substeps, Rk4Workspace& w, Out* x_next,
                                   AtMidpoint&& at_midpoint) {
   const int n = substeps < 1 ? 1 : substeps;
   const double hs = h / n;
