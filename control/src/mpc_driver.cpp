@@ -82,6 +82,7 @@ MpcStatistics MpcDriver::statistics() const {
     s.updates = sync_->updates();
     s.failures = sync_->failures();
     s.restarts = sync_->restarts();
+    s.exact_model_retries = sync_->exactModelRetries();
     s.overruns = overruns_;
   }
   return s;

@@ -17,6 +17,7 @@ MpcUpdate Mpc::update(double t, ocp::ConstVectorRef x, const ocp::Reference& ref
   MpcUpdate out;
   const bool warm = solver_->hasSolution();
   out.solve = solver_->solve(t, x, ref, settings_.iterations_per_update);
+  if (out.solve.exact_model_retry) ++exact_model_retries_;
   if (warm && !solver::succeeded(out.solve.status) && x.allFinite()) {
     solver_->reset();
     out.solve = solver_->solve(t, x, ref, settings_.iterations_per_update);

@@ -181,6 +181,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   r.mpc_updates = st.updates;
   r.mpc_failures = st.failures;
   r.mpc_restarts = st.restarts;
+  r.mpc_exact_model_retries = st.exact_model_retries;
   r.mpc_not_started = st.not_started;
   r.overruns = st.overruns;
   if (o.realtime) {

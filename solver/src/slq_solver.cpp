@@ -116,6 +116,7 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     // The gains from the one-linearization interval models did not hold the rollout (it
     // diverged): once more with those of the exact RK4 Jacobians around the last solution.
     exact_models_ = true;
+    result.exact_model_retry = true;
     double unused = 0.0;
     if (linearize(ref, nullptr) && backward(nullptr, unused) == RiccatiOutcome::kOk)
       cost = rolloutAndLinearize(x0, ref, linearized, result.timings);

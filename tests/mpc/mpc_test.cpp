@@ -104,6 +104,27 @@ TEST(Mpc, FailedWarmStartIsRetriedFromAColdStart) {
   EXPECT_TRUE(next.published);
 }
 
+// With one-linearization interval models the same poisoned evaluation is absorbed inside the
+// solve by the SLQ's retry with the exact models' gains: no cold restart, and the MPC counts it.
+TEST(Mpc, CountsTheSlqRetriesWithTheExactModels) {
+  PendulumSetup p;
+  MpcSettings s;
+  s.grid = solver::TimeGrid::uniform(30, 1.5);
+  s.solver.linearization = solver::Linearization::kMidpointRk4;
+  Mpc mpc(p.problem, s);
+  ASSERT_TRUE(mpc.update(0.0, Eigen::Vector2d(0.3, 0), p.ref).published);
+  EXPECT_EQ(mpc.exactModelRetries(), 0);
+  p.dyn->nan_evaluations = 1;
+  const MpcUpdate up = mpc.update(0.005, Eigen::Vector2d(0.29, 0), p.ref);
+  EXPECT_TRUE(up.published);
+  EXPECT_TRUE(up.solve.exact_model_retry);
+  EXPECT_FALSE(up.restarted);
+  EXPECT_EQ(mpc.exactModelRetries(), 1);
+  EXPECT_EQ(mpc.restarts(), 0);
+  EXPECT_TRUE(mpc.update(0.01, Eigen::Vector2d(0.28, 0), p.ref).published);
+  EXPECT_EQ(mpc.exactModelRetries(), 1);
+}
+
 TEST(Policy, EvaluatesFeedforwardPlusFeedbackWithZeroOrderHold) {
   Policy p;
   p.times = {0.0, 0.1, 0.3};

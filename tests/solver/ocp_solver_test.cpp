@@ -486,8 +486,8 @@ INSTANTIATE_TEST_SUITE_P(Solvers, AdaptiveSubsteps,
 
 // A warm SLQ rollout that fails with the gains of one-linearization interval models is tried
 // once more with the gains of the exact RK4 Jacobians around the last solution (here the failure
-// is one transient NaN of the dynamics: the second attempt succeeds). With exact_rk4 the update
-// reports it, and the solution stays the last accepted one.
+// is one transient NaN of the dynamics: the second attempt succeeds) and the result says so.
+// With exact_rk4 the update reports the failure, and the solution stays the last accepted one.
 TEST(SlqSolver, FailedRolloutIsRetriedWithTheExactModelsGains) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
@@ -500,14 +500,18 @@ TEST(SlqSolver, FailedRolloutIsRetriedWithTheExactModelsGains) {
     settings.linearization = method;
     settings.max_integration_step = 0.03;
     const auto solver = makeOcpSolver(p, grid, settings);
-    ASSERT_TRUE(succeeded(solver->solve(0.0, x0, ref, 1).status));
+    const SolverResult first = solver->solve(0.0, x0, ref, 1);
+    ASSERT_TRUE(succeeded(first.status));
+    EXPECT_FALSE(first.exact_model_retry);
     const std::vector<Eigen::VectorXd> before = solver->states();
     dyn->nan_evaluations = 1;  // the first evaluation of the next rollout
     const SolverResult r = solver->solve(0.01, x0, ref, 1);
     if (method == Linearization::kExactRk4) {
       EXPECT_EQ(r.status, SolverStatus::kNonFinite);
+      EXPECT_FALSE(r.exact_model_retry);  // nothing to retry with: the models are exact
     } else {
       EXPECT_TRUE(succeeded(r.status)) << toString(r.status);
+      EXPECT_TRUE(r.exact_model_retry);
       EXPECT_NE(solver->states()[1], before[1]);
     }
   }

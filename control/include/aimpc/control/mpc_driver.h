@@ -30,7 +30,8 @@ struct MpcUpdateInfo {
 
 struct MpcStatistics {
   long updates = 0, failures = 0, restarts = 0, overruns = 0;
-  long not_started = 0;  // real time: observations replaced before an update took them
+  long exact_model_retries = 0;  // synchronous only (Mpc::exactModelRetries)
+  long not_started = 0;          // real time: observations replaced before an update took them
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;  // real time only
 };
 

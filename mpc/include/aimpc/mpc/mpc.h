@@ -44,13 +44,15 @@ class Mpc {
   long updates() const { return updates_; }
   long failures() const { return failures_; }
   long restarts() const { return restarts_; }
+  // updates whose SLQ rollout was retried with the exact models' gains (SolverResult)
+  long exactModelRetries() const { return exact_model_retries_; }
 
  private:
   void publish();
   MpcSettings settings_;
   std::unique_ptr<solver::OcpSolver> solver_;
   Policy policy_;
-  long updates_ = 0, failures_ = 0, restarts_ = 0;
+  long updates_ = 0, failures_ = 0, restarts_ = 0, exact_model_retries_ = 0;
 };
 
 // Copies the solver's solution into a policy (same sizes: no allocation).

@@ -76,8 +76,9 @@ struct RunSummary {
   double sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;  // [s], [s], sim / wall
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   long mpc_updates = 0, mpc_failures = 0, overruns = 0;
-  long mpc_restarts = 0;     // warm starts that failed and were re-solved from a cold start
-  long mpc_not_started = 0;  // real time: observations no update took (a busy MPC thread)
+  long mpc_restarts = 0;             // warm starts that failed and were re-solved from a cold start
+  long mpc_exact_model_retries = 0;  // SLQ rollouts retried with the exact models' gains
+  long mpc_not_started = 0;          // real time: observations no update took (a busy MPC thread)
   std::string final_mode = "balance";  // the controller's mode at the end
   bool mobile_base = false;  // the robot balances on a ball (tilt, drift, ball estimate apply)
   // during the settle phase (not part of the task metrics)

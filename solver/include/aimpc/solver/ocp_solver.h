@@ -84,6 +84,9 @@ struct SolverResult {
   double cost = 0.0;
   double step = 0.0;         // last accepted alpha (0 when none)
   double defect_norm = 0.0;  // SQP: |stacked defects|_2 of the solution (SLQ: 0)
+  // SLQ: the warm rollout failed with the one-linearization models' gains and was retried with
+  // those of the exact RK4 Jacobians (slq_solver.h)
+  bool exact_model_retry = false;
   SolverTimings timings;
 };
 
