@@ -147,8 +147,9 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
       // the first substep's Jacobians go straight into ad, bd; later ones are chained onto them
       ocp::MatrixRef phi = i == 0 ? ad : ocp::MatrixRef(w.rk4.sub_a);
       ocp::MatrixRef gamma = i == 0 ? bd : ocp::MatrixRef(w.gamma_sub);
-      const double rho_i = rk4JacobiansOfLinearWithBound(w.a_c, w.b_c, hs, w, enough, phi, gamma);
-      if (!(rho_i >= 0.0)) return false;  // NaN: not finite
+      double rho_i = rk4JacobiansOfLinearWithBound(w.a_c, w.b_c, hs, w, enough, phi, gamma);
+      // not finite (A too large for its powers): as stiff, the exact Jacobians decide
+      if (!(rho_i >= 0.0)) rho_i = std::numeric_limits<double>::infinity();
       rho = std::max(rho, rho_i);
       if (rho_i > limit) stiff = true;
       if (stiff || i == 0) return true;  // stiff: the exact Jacobians replace ad, bd
