@@ -161,7 +161,9 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
     };
     bool ok = true;
     if (x_mid && !x_next) {
-      for (int i = 0; ok && i < n; ++i)
+      // up to the first stiff substep, as the integrating branch below (which only flows
+      // after it): the same bound on one thread and two
+      for (int i = 0; ok && !stiff && i < n; ++i)
         ok = f.linearize(data, rk4SubstepMidpointTime(t, h, n, i), x_mid[i], u, w.xdot, w.a_c,
                          w.b_c) &&
              w.a_c.allFinite() && w.b_c.allFinite() && substep_model(i);
