@@ -2,6 +2,7 @@ add_library(aimpc_model
   src/robot_model.cpp
   src/robot_data.cpp
   src/passes.cpp
+  src/articulated_body.cpp
   src/kinematics.cpp
   src/frame_kinematics.cpp
   src/inverse_dynamics.cpp

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "aimpc/model/actuation.h"
+#include "aimpc/model/all_finite.h"
 #include "aimpc/model/frame_kinematics.h"
 #include "dense_cholesky.h"
 #include "passes.h"
@@ -15,10 +16,10 @@ bool valid(const RobotModel& model, const EnvironmentParameters& e) {
   return e.frame >= 0 && e.frame < model.nframes() && std::isfinite(e.mass) && e.mass >= 0 &&
          std::isfinite(e.damping) && e.damping >= 0 && std::isfinite(e.stiffness) &&
          e.stiffness >= 0 && std::isfinite(e.static_force) && std::isfinite(e.equilibrium) &&
-         e.direction.allFinite() && std::abs(e.direction.norm() - 1.0) < 1e-9 &&
-         e.virtual_force.allFinite() && std::isfinite(e.guide_mass) && e.guide_mass >= 0 &&
+         allFinite(e.direction) && std::abs(e.direction.norm() - 1.0) < 1e-9 &&
+         allFinite(e.virtual_force) && std::isfinite(e.guide_mass) && e.guide_mass >= 0 &&
          std::isfinite(e.guide_stiffness) && e.guide_stiffness >= 0 &&
-         std::isfinite(e.guide_damping) && e.guide_damping >= 0 && e.guide_anchor.allFinite();
+         std::isfinite(e.guide_damping) && e.guide_damping >= 0 && allFinite(e.guide_anchor);
 }
 
 // P f with P = I - v v^T.
@@ -77,7 +78,7 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
     const Eigen::Vector3d jqdd = data.env_jacobian * data.qdd;
     data.env_guide_force += e.guide_mass * across(e, jqdd);  // m_g P J qdd
   }
-  return data.qdd.allFinite();
+  return allFinite(data.qdd);
 }
 
 }  // namespace
@@ -171,7 +172,7 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
   }
   data.rhs.rightCols(nu) = data.actuation;
   detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
-  return data.rhs.allFinite();
+  return allFinite(data.rhs);
 }
 
 void packEnvironmentParameters(const EnvironmentParameters& e, VectorRef out) {

@@ -3,36 +3,47 @@
 #include <limits>
 
 #include "aimpc/model/actuation.h"
+#include "articulated_body.h"
 #include "dense_cholesky.h"
 #include "passes.h"
 
 namespace aimpc::model {
 namespace {
 
-// Kinematics, bias, mass matrix, its Cholesky factor, actuation and qdd.
+// The start of the derivatives: kinematics, velocities, the subtree quantities with their rates,
+// M(q) and its Cholesky factor (for the derivatives' solve), S^T(q) and qdd. qdd comes from the
+// same articulated-body pass as forwardDynamics(), so that the flow of a linearization is that
+// of forwardDynamics() bit for bit (the one-thread SLQ rollout relies on it, ocp/dynamics.h).
 bool solveForward(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
-                  ConstVectorRef u, bool with_derivative) {
-  detail::biasAndMassMatrix(model, data, q, v, with_derivative);
+                  ConstVectorRef u) {
+  detail::kinematicsPass(model, data, q);
+  detail::velocityPass(model, data, v);
+  detail::compositePass(model, data, true);
+  detail::massMatrixFromComposite(model, data);
   if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
-  actuationForce(model, data, q, u, with_derivative);
-  data.qdd = data.actuation_force + data.external_force - data.bias;
-  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
-  return true;
+  actuationForce(model, data, q, u, true);
+  data.tau = data.actuation_force + data.external_force;
+  return detail::articulatedBodyPass(model, data, v, data.tau);
 }
 
 }  // namespace
 
 bool forwardDynamics(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
                      ConstVectorRef u) {
-  return solveForward(model, data, q, v, u, false);
+  // the articulated-body algorithm: M, n and the Cholesky factor are not needed here
+  detail::kinematicsPass(model, data, q);
+  detail::velocityPass(model, data, v);
+  actuationForce(model, data, q, u, false);
+  data.tau = data.actuation_force + data.external_force;
+  return detail::articulatedBodyPass(model, data, v, data.tau);
 }
 
 bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstVectorRef q,
                                 ConstVectorRef v, ConstVectorRef u) {
-  if (!solveForward(model, data, q, v, u, true)) return false;
+  if (!solveForward(model, data, q, v, u)) return false;
   const ConstVectorRef qdd(data.qdd);
   detail::accelerationPass(model, data, &v, &qdd, true);
   detail::inverseDynamicsDerivativePairs(model, data);

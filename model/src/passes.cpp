@@ -155,8 +155,10 @@ void massMatrixFromComposite(const RobotModel& model, RobotData& data) {
   const int nv = model.nv();
   Eigen::MatrixXd& m = data.mass_matrix;
   m.setZero();
+  for (int i = 0; i < nv; ++i)
+    data.inertia_s[i] = data.subtree_inertia[i].apply(data.motion_subspace[i]);
   for (int i = 0; i < nv; ++i) {
-    const Vector6d is = data.subtree_inertia[i].apply(data.motion_subspace[i]);
+    const Vector6d& is = data.inertia_s[i];
     for (int j = i; j >= 0; j = model.dof(j).parent) {
       const double mij = is.dot(data.motion_subspace[j]);
       m(i, j) = mij;
@@ -185,7 +187,6 @@ void inverseDynamicsDerivativePairs(const RobotModel& model, RobotData& data) {
     const Vector6d& hc = data.subtree_momentum[j];
     data.psi[j] = crossMotion(vp, s);
     data.xi[j] = crossMotion(ap, s) - crossMotion(data.psi[j], vp);
-    data.inertia_s[j] = ic.apply(s);
     // e_j = Bc s_j - s_j x* hc, so that hc . (s_j x y) + (Bc s_j) . y = e_j . y
     const Vector6d bs = bc * s;
     const Vector6d sxh = crossForce(s, hc);

@@ -24,7 +24,8 @@ void compositePass(const RobotModel& model, RobotData& data, bool with_rates);
 // start of every forward-dynamics algorithm (with_rates for their derivatives).
 void biasAndMassMatrix(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
                        bool with_rates);
-// M(q) from the subtree inertias, armature included.
+// M(q) from the subtree inertias, armature included; I^c_i s_i into data.inertia_s (first, in a
+// loop of its own: the dot products then read it from memory, not from stores in flight).
 void massMatrixFromComposite(const RobotModel& model, RobotData& data);
 
 inline const Vector6d& rootAcceleration(const RobotModel& model, bool with_gravity,
@@ -38,8 +39,9 @@ inline const Vector6d& rootAcceleration(const RobotModel& model, bool with_gravi
 
 namespace aimpc::model::detail {
 // dtau/dq and dtau/dv of inverse dynamics from the quantities of the passes above, run with the
-// acceleration at which to differentiate (kinematics, velocity, acceleration with gravity, and
-// compositePass(with_rates = true) must have run). World-frame derivation in
+// acceleration at which to differentiate (kinematics, velocity, acceleration with gravity,
+// compositePass(with_rates = true) and massMatrixFromComposite, which leaves I^c_i s_i in
+// data.inertia_s, must have run). World-frame derivation in
 // model/README.md ("Derivatives").
 void inverseDynamicsDerivativePairs(const RobotModel& model, RobotData& data);
 }  // namespace aimpc::model::detail

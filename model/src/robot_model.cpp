@@ -109,7 +109,6 @@ int RobotModel::inputIndex(const std::string& name) const {
   return -1;
 }
 
-
 double RobotModel::totalMass() const {
   double m = 0.0;
   for (const auto& d : d_.dofs)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "aimpc/model/all_finite.h"
+
 namespace aimpc::solver {
 
 IntervalWorkspace::IntervalWorkspace(int nx, int nu)
@@ -86,7 +88,7 @@ bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c
     w.p2.noalias() = w.p4 * ad;
     ad = w.p2;
   }
-  return ad.allFinite() && bd.allFinite();
+  return model::allFinite(ad) && model::allFinite(bd);
 }
 
 double rk4JacobiansOfLinearWithBound(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c,
@@ -118,7 +120,8 @@ double rk4JacobiansOfLinearWithBound(const Eigen::MatrixXd& a_c, const Eigen::Ma
     bd.noalias() = hs * w.phi_sub.rightCols(nv) * b_c.bottomRows(nv);
   else
     bd.noalias() = hs * w.phi_sub * b_c;
-  return ad.allFinite() && bd.allFinite() ? rho : std::numeric_limits<double>::quiet_NaN();
+  return model::allFinite(ad) && model::allFinite(bd) ? rho
+                                                      : std::numeric_limits<double>::quiet_NaN();
 }
 
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,
@@ -166,19 +169,19 @@ bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Lineariz
       for (int i = 0; ok && !stiff && i < n; ++i)
         ok = f.linearize(data, rk4SubstepMidpointTime(t, h, n, i), x_mid[i], u, w.xdot, w.a_c,
                          w.b_c) &&
-             w.a_c.allFinite() && w.b_c.allFinite() && substep_model(i);
+             model::allFinite(w.a_c) && model::allFinite(w.b_c) && substep_model(i);
     } else {
       ok = rk4IntegrateThroughMidpoints(
           f, data, t, x, u, h, n, w.rk4, x_next,
           [&](int i, double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
             if (stiff) return f.flow(data, ts, xs, u, k);  // the rest is only for the end state
-            return f.linearize(data, ts, xs, u, k, w.a_c, w.b_c) && w.a_c.allFinite() &&
-                   w.b_c.allFinite() && substep_model(i);
+            return f.linearize(data, ts, xs, u, k, w.a_c, w.b_c) && model::allFinite(w.a_c) &&
+                   model::allFinite(w.b_c) && substep_model(i);
           });
     }
     if (!ok) return false;
     if (stiffness) *stiffness = rho;
-    if (!stiff) return ad.allFinite() && bd.allFinite();
+    if (!stiff) return model::allFinite(ad) && model::allFinite(bd);
     Eigen::VectorXd& end = x_next ? *x_next : w.xdot;
     return rk4IntegrateDerivatives(f, data, t, x, u, h, n, w.rk4, end, ad, bd);
   }

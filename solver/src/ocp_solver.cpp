@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "aimpc/model/all_finite.h"
 #include "aimpc/solver/slq_solver.h"
 #include "aimpc/solver/sqp_solver.h"
 
@@ -131,7 +132,7 @@ void OcpSolver::shiftTo(double t0) {
 }
 
 OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref) {
-  if (!std::isfinite(t0) || x0.size() != nx_ || !x0.allFinite()) return Start::kInvalid;
+  if (!std::isfinite(t0) || x0.size() != nx_ || !model::allFinite(x0)) return Start::kInvalid;
   if (has_solution_ && t0 >= t_[0]) {
     if (t0 > t_[0]) shiftTo(t0);
     return Start::kWarm;
@@ -177,13 +178,13 @@ bool OcpSolver::linearizeOne(Worker& w, int k, const std::vector<Eigen::VectorXd
       linearizeInterval(*problem_.dynamics, *w.data.dynamics, method, t_[k], x[k], u[k], h,
                         substeps_[k], w.interval, x_next, a_[k], b_[k], stiffness, enough, x_mid);
   ocp::runningQuadratic(problem_, w.data, ref, t_[k], x[k], u[k], grid_.steps[k], q_[k]);
-  return good && std::isfinite(q_[k].value) && q_[k].dx.allFinite() && q_[k].du.allFinite() &&
-         q_[k].dxx.allFinite() && q_[k].duu.allFinite();
+  return good && std::isfinite(q_[k].value) && model::allFinite(q_[k].dx) &&
+         model::allFinite(q_[k].du) && model::allFinite(q_[k].dxx) && model::allFinite(q_[k].duu);
 }
 
 bool OcpSolver::linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Reference& ref) {
   ocp::terminalQuadratic(problem_, workers_[0]->data, ref, t_[n_], x_end, qf_);
-  return std::isfinite(qf_.value) && qf_.dx.allFinite() && qf_.dxx.allFinite();
+  return std::isfinite(qf_.value) && model::allFinite(qf_.dx) && model::allFinite(qf_.dxx);
 }
 
 bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next) {

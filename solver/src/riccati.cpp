@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "aimpc/model/all_finite.h"
+
 namespace aimpc::solver {
 
 RiccatiRecursion::RiccatiRecursion(int nx, int nu)
@@ -56,7 +58,7 @@ bool RiccatiRecursion::pass(const std::vector<Eigen::MatrixXd>& a,
     for (Eigen::Index j = 0; j < s_.cols(); ++j)  // symmetrized in place: no temporary
       for (Eigen::Index i = j + 1; i < s_.rows(); ++i)
         s_(i, j) = s_(j, i) = 0.5 * (s_(i, j) + s_(j, i));
-    if (!sv_.allFinite() || !s_.allFinite()) {
+    if (!model::allFinite(sv_) || !model::allFinite(s_)) {
       non_finite = true;
       return false;
     }

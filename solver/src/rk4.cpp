@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aimpc/model/all_finite.h"
+
 namespace aimpc::solver {
 
 Rk4Workspace::Rk4Workspace(int nx, int nu)
@@ -64,7 +66,7 @@ bool rk4StepDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, double 
   }
   ad.diagonal().array() += 1.0;
   x_next = x + (h / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
-  return x_next.allFinite() && ad.allFinite() && bd.allFinite();
+  return model::allFinite(x_next) && model::allFinite(ad) && model::allFinite(bd);
 }
 
 bool rk4Integrate(const ocp::Dynamics& f, ocp::DynamicsData& data, double t, ocp::ConstVectorRef x,
@@ -105,7 +107,7 @@ bool rk4IntegrateDerivatives(const ocp::Dynamics& f, ocp::DynamicsData& data, do
     w.acc_u.noalias() = w.sub_a * bd;
     bd = w.acc_u + w.sub_b;
   }
-  return ad.allFinite() && bd.allFinite();
+  return model::allFinite(ad) && model::allFinite(bd);
 }
 
 }  // namespace aimpc::solver

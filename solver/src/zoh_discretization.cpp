@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "aimpc/model/all_finite.h"
+
 namespace aimpc::solver {
 
 ZohWorkspace::ZohWorkspace(int n, int m)
@@ -13,7 +15,7 @@ bool zohDiscretize(const Eigen::Ref<const Eigen::MatrixXd>& a,
   const Eigen::Index n = a.rows(), m = b.cols();
   if (a.cols() != n || b.rows() != n || ad.rows() != n || ad.cols() != n || bd.rows() != n ||
       bd.cols() != m || w.x.rows() != n || w.f.cols() != m || !std::isfinite(h) || h < 0.0 ||
-      !a.allFinite() || !b.allFinite())
+      !model::allFinite(a) || !model::allFinite(b))
     return false;
   const double norm = (a.cwiseAbs().colwise().sum().maxCoeff()) * h;  // |A h|_1
   int s = 0;
@@ -43,7 +45,7 @@ bool zohDiscretize(const Eigen::Ref<const Eigen::MatrixXd>& a,
     ad = w.e2;
   }
   bd = w.f;
-  return ad.allFinite() && bd.allFinite();
+  return model::allFinite(ad) && model::allFinite(bd);
 }
 
 }  // namespace aimpc::solver

@@ -31,6 +31,13 @@ struct RobotData {
   std::vector<Matrix6d> subtree_inertia_rate;  // sum of dI/dt = V x* I - I V x
   // --- scratch for the derivative pairs ---
   std::vector<Vector6d> psi, xi, gamma, delta, inertia_s, inertia_rate_s;
+  // --- articulated-body algorithm (forwardDynamics) ---
+  std::vector<Matrix6d> aba_inertia;            // IA_i, then Ia_i (handed to the parent)
+  std::vector<Vector6d> aba_force;              // pA_i [N m; N]
+  std::vector<Vector6d> aba_u;                  // U_i = IA_i s_i
+  std::vector<Vector6d> aba_bias_acceleration;  // c_i = V_i x s_i v_i
+  Eigen::VectorXd aba_d_inv;                    // 1 / D_i, D_i = s_i . U_i + armature_i
+  Eigen::VectorXd aba_torque;                   // u_i = tau_i - s_i . pA_i
 
   // --- generalized results, sizes nv / nu ---
   Eigen::VectorXd tau;                          // inverse dynamics M a + n [N m]
@@ -42,7 +49,7 @@ struct RobotData {
   Eigen::MatrixXd actuation;                    // S^T(q) (nv x nu)
   Eigen::VectorXd actuation_force;              // S^T(q) u
   Eigen::MatrixXd dactuation_dq;                // d(S^T(q) u)/dq (nv x nv)
-  Eigen::MatrixXd mass_factor;           // lower Cholesky factor L of M = L L^T (forwardDynamics)
+  Eigen::MatrixXd mass_factor;           // lower Cholesky factor L of M = L L^T (the derivatives)
   Eigen::VectorXd mass_factor_inv_diag;  // 1 / L(i, i)
   // Constant generalized force added to the right-hand side of the forward dynamics,
   // M qdd + n = S^T u + external_force (e.g. a model-offset estimate); zero unless set.

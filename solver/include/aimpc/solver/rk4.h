@@ -15,6 +15,7 @@
 // Riccati gains) diverges to non-finite states, which the substeps avoid.
 #pragma once
 
+#include "aimpc/model/all_finite.h"
 #include "aimpc/ocp/dynamics.h"
 
 namespace aimpc::solver {
@@ -76,7 +77,7 @@ bool rk4IntegrateThroughMidpoints(const ocp::Dynamics& f, ocp::DynamicsData& dat
     w.xs = w.x_sub + hs * w.k3;
     if (!f.flow(data, ti + hs, w.xs, u, w.k4)) return false;
     w.x_sub = w.x_sub + (hs / 6.0) * (w.k1 + 2.0 * w.k2 + 2.0 * w.k3 + w.k4);
-    if (!w.x_sub.allFinite()) return false;
+    if (!model::allFinite(w.x_sub)) return false;
   }
   *x_next = w.x_sub;
   return true;

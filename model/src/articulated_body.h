@@ -1,0 +1,23 @@
+// Articulated-body algorithm (ABA): qdd = M(q)^-1 (tau - n(q, v)) in O(nv), without forming M.
+// Featherstone, "Rigid Body Dynamics Algorithms", 2008, Table 7.1, in the world-frame form of
+// this library (spatial.h: every quantity at the world origin, so no frame transforms):
+//   c_i  = V_i x s_i v_i                       (velocity-product acceleration)
+//   IA_i = I_i + sum_children Ia_c,  pA_i = V_i x* I_i V_i + sum_children pa_c
+//   U_i = IA_i s_i,  D_i = s_i . U_i + armature_i,  u_i = tau_i - s_i . pA_i
+//   Ia_i = IA_i - U_i U_i^T / D_i,  pa_i = pA_i + Ia_i c_i + U_i u_i / D_i
+//   qdd_i = (u_i - U_i . (A_parent + c_i)) / D_i,  A_i = A_parent + c_i + s_i qdd_i
+// with A_root = -g (gravity as a root acceleration). The D_i are the pivots of an LDL^T
+// factorization of M, so all are positive exactly when M is positive definite.
+#pragma once
+
+#include "aimpc/model/robot_data.h"
+
+namespace aimpc::model::detail {
+
+// Requires kinematicsPass(q) and velocityPass(v). tau: size nv [N m | N], the generalized
+// force S^T u + f_ext. Writes qdd [rad/s^2 | m/s^2] into data.qdd and the spatial accelerations
+// into data.acceleration. Returns false (qdd left non-finite) when some D_i is not positive.
+bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRef v,
+                         ConstVectorRef tau);
+
+}  // namespace aimpc::model::detail
