@@ -27,19 +27,31 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
 
 // Motion cross product a x b (derivative of motion b under motion a).
 inline Vector6d crossMotion(const Vector6d& a, const Vector6d& b) {
+  // written out in scalars: Eigen's 3-vector cross products go through stack temporaries that
+  // were then read back as packets before their stores had landed (store-forwarding stalls)
+  const double ax = a[0], ay = a[1], az = a[2], avx = a[3], avy = a[4], avz = a[5];
+  const double bx = b[0], by = b[1], bz = b[2], bvx = b[3], bvy = b[4], bvz = b[5];
   Vector6d r;
-  const auto wa = a.head<3>(), va = a.tail<3>(), wb = b.head<3>(), vb = b.tail<3>();
-  r.head<3>() = wa.cross(wb);
-  r.tail<3>() = wa.cross(vb) + va.cross(wb);
+  r[0] = ay * bz - az * by;
+  r[1] = az * bx - ax * bz;
+  r[2] = ax * by - ay * bx;
+  r[3] = ay * bvz - az * bvy + (avy * bz - avz * by);
+  r[4] = az * bvx - ax * bvz + (avz * bx - avx * bz);
+  r[5] = ax * bvy - ay * bvx + (avx * by - avy * bx);
   return r;
 }
 
 // Force cross product a x* f = -(a x)^T f.
 inline Vector6d crossForce(const Vector6d& a, const Vector6d& f) {
+  const double ax = a[0], ay = a[1], az = a[2], avx = a[3], avy = a[4], avz = a[5];
+  const double nx = f[0], ny = f[1], nz = f[2], fx = f[3], fy = f[4], fz = f[5];
   Vector6d r;
-  const auto wa = a.head<3>(), va = a.tail<3>(), n = f.head<3>(), fl = f.tail<3>();
-  r.head<3>() = wa.cross(n) + va.cross(fl);
-  r.tail<3>() = wa.cross(fl);
+  r[0] = ay * nz - az * ny + (avy * fz - avz * fy);
+  r[1] = az * nx - ax * nz + (avz * fx - avx * fz);
+  r[2] = ax * ny - ay * nx + (avx * fy - avy * fx);
+  r[3] = ay * fz - az * fy;
+  r[4] = az * fx - ax * fz;
+  r[5] = ax * fy - ay * fx;
   return r;
 }
 
@@ -60,10 +72,17 @@ struct SpatialInertia {
   // Momentum of the body moving with spatial velocity m: (I_O w + h x v, m v - h x w).
   // (always inlined: g++ kept it out of line in the recursions' loops, a call per body)
   [[gnu::always_inline]] Vector6d apply(const Vector6d& motion) const {
-    Vector6d r;
-    const auto w = motion.head<3>(), v = motion.tail<3>();
-    r.head<3>() = rotational * w + first_moment.cross(v);
-    r.tail<3>() = mass * v - first_moment.cross(w);
+    const double wx = motion[0], wy = motion[1], wz = motion[2];
+    const double vx = motion[3], vy = motion[4], vz = motion[5];
+    const double hx = first_moment.x(), hy = first_moment.y(), hz = first_moment.z();
+    const Eigen::Matrix3d& i = rotational;
+    Vector6d r;  // in scalars, as crossMotion
+    r[0] = i(0, 0) * wx + i(0, 1) * wy + i(0, 2) * wz + (hy * vz - hz * vy);
+    r[1] = i(1, 0) * wx + i(1, 1) * wy + i(1, 2) * wz + (hz * vx - hx * vz);
+    r[2] = i(2, 0) * wx + i(2, 1) * wy + i(2, 2) * wz + (hx * vy - hy * vx);
+    r[3] = mass * vx - (hy * wz - hz * wy);
+    r[4] = mass * vy - (hz * wx - hx * wz);
+    r[5] = mass * vz - (hx * wy - hy * wx);
     return r;
   }
 
@@ -74,10 +93,14 @@ struct SpatialInertia {
     return *this;
   }
 
+  // [I_O, [h]x; -[h]x, m 1]
   Matrix6d matrix() const {
     Matrix6d r;
     const Eigen::Matrix3d hx = skew(first_moment);
-    r << rotational, hx, -hx, mass * Eigen::Matrix3d::Identity();
+    r.topLeftCorner<3, 3>() = rotational;
+    r.topRightCorner<3, 3>() = hx;
+    r.bottomLeftCorner<3, 3>() = -hx;
+    r.bottomRightCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
     return r;
   }
 };
