@@ -32,12 +32,12 @@ struct RobotData {
   // --- scratch for the derivative pairs ---
   std::vector<Vector6d> psi, xi, gamma, delta, inertia_s, inertia_rate_s;
   // --- articulated-body algorithm (forwardDynamics) ---
-  std::vector<Matrix6d> aba_inertia;            // IA_i, then Ia_i (handed to the parent)
+  std::vector<Matrix6d> aba_inertia;            // IA_i
   std::vector<Vector6d> aba_force;              // pA_i [N m; N]
-  std::vector<Vector6d> aba_u;                  // U_i = IA_i s_i
+  std::vector<Vector6d> aba_u;                  // U_i = IA_i s_i, then U_i / D_i
   std::vector<Vector6d> aba_bias_acceleration;  // c_i = V_i x s_i v_i
   Eigen::VectorXd aba_d_inv;                    // 1 / D_i, D_i = s_i . U_i + armature_i
-  Eigen::VectorXd aba_torque;                   // u_i = tau_i - s_i . pA_i
+  Eigen::VectorXd aba_torque;                   // (u_i - U_i . c_i) / D_i
 
   // --- generalized results, sizes nv / nu ---
   Eigen::VectorXd tau;                          // inverse dynamics M a + n [N m]
