@@ -43,6 +43,33 @@ TEST(ForwardDynamics, SatisfiesInverseDynamicsIdentity) {
   }
 }
 
+// forwardDynamics is the articulated-body algorithm; the derivatives take qdd from the same pass,
+// so both agree bit for bit (the one-thread SLQ rollout relies on it) on branched trees.
+TEST(ForwardDynamics, ArticulatedBodyQddIsTheDerivativesQddBitForBit) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const RobotModel model(randomRobot(seed, 2 + seed % 5, seed % 2 == 0));
+    RobotData fd(model), fdd(model);
+    const Sample s = sample(model, 200 + seed);
+    ASSERT_TRUE(forwardDynamics(model, fd, s.q, s.v, s.u));
+    ASSERT_TRUE(forwardDynamicsDerivatives(model, fdd, s.q, s.v, s.u));
+    EXPECT_EQ(fd.qdd, fdd.qdd) << seed;
+  }
+}
+
+// A massless, armature-free leaf joint makes M singular: an articulated pivot D_i = 0.
+TEST(ForwardDynamics, SingularMassMatrixFailsWithNonFiniteQdd) {
+  RobotDescription desc = randomRobot(4, 3, false);
+  desc.dofs.back().mass = 0.0;
+  desc.dofs.back().inertia_com.setZero();
+  desc.dofs.back().armature = 0.0;
+  const RobotModel model(desc);
+  RobotData data(model);
+  const Sample s = sample(model, 9);
+  EXPECT_FALSE(forwardDynamics(model, data, s.q, s.v, s.u));
+  EXPECT_FALSE(data.qdd.allFinite());
+  EXPECT_FALSE(forwardDynamicsDerivatives(model, data, s.q, s.v, s.u));
+}
+
 TEST(ForwardDynamics, DerivativesMatchFiniteDifferences) {
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const RobotModel model(randomRobot(seed, 3 + seed % 4, true));
