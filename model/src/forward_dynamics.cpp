@@ -10,21 +10,14 @@
 namespace aimpc::model {
 namespace {
 
-// The start of the derivatives: kinematics, velocities, the subtree quantities with their rates,
-// M(q) and its Cholesky factor (for the derivatives' solve), S^T(q) and qdd. qdd comes from the
-// same articulated-body pass as forwardDynamics(), so that the flow of a linearization is that
-// of forwardDynamics() bit for bit (the one-thread SLQ rollout relies on it, ocp/dynamics.h).
-bool solveForward(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
-                  ConstVectorRef u) {
+// Kinematics, velocities, S^T(q) u (and S^T(q), d(S^T u)/dq when with_derivative) and qdd by the
+// articulated-body pass: forwardDynamics(), and the start of the derivatives, whose flow is
+// then forwardDynamics()' bit for bit (the one-thread SLQ rollout relies on it, ocp/dynamics.h).
+bool articulatedBodyForward(const RobotModel& model, RobotData& data, ConstVectorRef q,
+                            ConstVectorRef v, ConstVectorRef u, bool with_derivative) {
   detail::kinematicsPass(model, data, q);
   detail::velocityPass(model, data, v);
-  detail::compositePass(model, data, true);
-  detail::massMatrixFromComposite(model, data);
-  if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
-    data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return false;
-  }
-  actuationForce(model, data, q, u, true);
+  actuationForce(model, data, q, u, with_derivative);
   data.tau = data.actuation_force + data.external_force;
   return detail::articulatedBodyPass(model, data, v, data.tau);
 }
@@ -33,17 +26,20 @@ bool solveForward(const RobotModel& model, RobotData& data, ConstVectorRef q, Co
 
 bool forwardDynamics(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
                      ConstVectorRef u) {
-  // the articulated-body algorithm: M, n and the Cholesky factor are not needed here
-  detail::kinematicsPass(model, data, q);
-  detail::velocityPass(model, data, v);
-  actuationForce(model, data, q, u, false);
-  data.tau = data.actuation_force + data.external_force;
-  return detail::articulatedBodyPass(model, data, v, data.tau);
+  return articulatedBodyForward(model, data, q, v, u, false);
 }
 
 bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstVectorRef q,
                                 ConstVectorRef v, ConstVectorRef u) {
-  if (!solveForward(model, data, q, v, u)) return false;
+  if (!articulatedBodyForward(model, data, q, v, u, true)) return false;
+  // M(q) and its Cholesky factor for the solve below; the subtree quantities with their rates
+  // for the derivative pairs (the ABA pass leaves the kinematics and velocities as they were)
+  detail::compositePass(model, data, true);
+  detail::massMatrixFromComposite(model, data);
+  if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
+    data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
   const ConstVectorRef qdd(data.qdd);
   detail::accelerationPass(model, data, &v, &qdd, true);
   detail::inverseDynamicsDerivativePairs(model, data);
