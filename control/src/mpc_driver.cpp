@@ -1,5 +1,7 @@
 #include "aimpc/control/mpc_driver.h"
 
+#include <cmath>
+#include <stdexcept>
 #include <utility>
 
 namespace aimpc::control {
@@ -11,6 +13,14 @@ MpcDriver::MpcDriver(const ocp::OptimalControlProblem& problem, const mpc::MpcSe
       parameters_(Eigen::VectorXd::Zero(parameter_size)),
       period_(period),
       latency_(latency) {
+  if (!(period > 0.0) || !std::isfinite(period))
+    throw std::invalid_argument("MpcDriver: period must be finite and > 0");
+  if (!(latency >= 0.0) || !std::isfinite(latency))
+    throw std::invalid_argument("MpcDriver: latency must be finite and >= 0");
+  // updates come every period, each waits latency: at most ceil(latency / period) + 1 in flight
+  const size_t ring = static_cast<size_t>(std::ceil(latency / period)) + 1;
+  pending_.resize(ring);
+  pending_from_.assign(ring, 0.0);
   if (realtime)
     thread_ = std::make_unique<mpc::MpcThread>(problem, settings, initial_reference, period,
                                                setter_, parameter_size);
@@ -42,8 +52,12 @@ void MpcDriver::update(double t, ocp::ConstVectorRef x, const ocp::Reference& re
   last_.restarted = up.restarted;
   if (last_.solve_ms > 1e3 * period_) ++overruns_;
   if (up.published) {
-    pending_ = sync_->policy();
-    pending_from_ = t + latency_;
+    // a full ring (updates faster than the period): the oldest takes effect now, early
+    if (pending_count_ == pending_.size()) applyOldestPending();
+    const size_t slot = (pending_head_ + pending_count_) % pending_.size();
+    pending_[slot] = sync_->policy();
+    pending_from_[slot] = t + latency_;
+    ++pending_count_;
   }
 }
 
@@ -53,11 +67,15 @@ void MpcDriver::waitForFirstUpdate() {
 
 const mpc::Policy& MpcDriver::policy(double t) {
   if (thread_) return thread_->latestPolicy();
-  if (pending_from_ >= 0 && t + 1e-12 >= pending_from_) {
-    std::swap(active_, pending_);
-    pending_from_ = -1.0;
-  }
+  while (pending_count_ > 0 && t + 1e-12 >= pending_from_[pending_head_])
+    applyOldestPending();
   return active_;
+}
+
+void MpcDriver::applyOldestPending() {
+  std::swap(active_, pending_[pending_head_]);
+  pending_head_ = (pending_head_ + 1) % pending_.size();
+  --pending_count_;
 }
 
 long MpcDriver::updates() const {

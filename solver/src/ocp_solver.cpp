@@ -43,7 +43,9 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
       n_(grid_.intervals()),
       pool_(settings.threads),
       mu_(settings.initial_regularization),
-      riccati_(nx_, nu_) {
+      riccati_(nx_, nu_),
+      hold_(nx_, nu_),
+      hold_du_(Eigen::VectorXd::Zero(nu_)) {
   if (n_ < 1) throw std::invalid_argument("solver: the grid has no interval");
   for (double h : grid_.steps)
     if (!(h > 0.0) || !std::isfinite(h))
@@ -80,6 +82,7 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
 
 void OcpSolver::reset() {
   has_solution_ = false;
+  hold_after_reset_ = true;
   mu_ = settings_.initial_regularization;
   adaptSubsteps(false);
 }
@@ -143,6 +146,13 @@ OcpSolver::Start OcpSolver::begin(double t0, ocp::ConstVectorRef x0, const ocp::
   for (int k = 0; k < n_; ++k) {
     ref.input(t_[k], u_[k]);
     k_[k].setZero();
+  }
+  hold_du_.setZero();
+  if (hold_after_reset_) {
+    holdInput(*problem_.dynamics, *workers_[0]->data.dynamics, t0, x0, u_[0], hold_, hold_du_);
+    for (int k = 0; k < n_; ++k)
+      u_[k] += hold_du_;
+    hold_after_reset_ = false;
   }
   adaptSubsteps(false);
   has_solution_ = true;

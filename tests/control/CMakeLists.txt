@@ -9,3 +9,4 @@ aimpc_add_test(control_door_pd_frame_test SOURCES door_pd_frame_test.cpp
 aimpc_add_test(control_fallback_balancer_test SOURCES fallback_balancer_test.cpp
   LIBS aimpc::control aimpc::sim)
 aimpc_add_test(control_safety_supervisor_test SOURCES safety_supervisor_test.cpp LIBS aimpc::control)
+aimpc_add_test(control_mpc_driver_test SOURCES mpc_driver_test.cpp LIBS aimpc::control)

@@ -92,9 +92,12 @@ TEST(Mpc, FailedWarmStartIsRetriedFromAColdStart) {
   s.grid = solver::TimeGrid::uniform(30, 1.5);
   Mpc mpc(p.problem, s);
   ASSERT_TRUE(mpc.update(0.0, Eigen::Vector2d(0.3, 0), p.ref).published);
+  EXPECT_EQ(mpc.solver().coldStartHold()[0], 0.0);  // the first start keeps u_ref
   p.dyn->nan_evaluations = 1;
   const MpcUpdate up = mpc.update(0.005, Eigen::Vector2d(0.29, 0), p.ref);
   EXPECT_TRUE(up.restarted);
+  // the restart's guess holds the pendulum: u_ref (0) + du = -m g l sin(theta) (ocp_solver.h)
+  EXPECT_NEAR(mpc.solver().coldStartHold()[0], -9.81 * std::sin(0.29), 1e-7);
   EXPECT_TRUE(up.published);
   EXPECT_EQ(mpc.restarts(), 1);
   EXPECT_EQ(mpc.failures(), 0);

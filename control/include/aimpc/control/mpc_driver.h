@@ -1,6 +1,7 @@
 // The MPC behind one interface for both ways of running it (issue 10; DESIGN.md section 6):
 //   synchronous: update() solves at once on the caller's clock; the new policy takes effect
-//     `latency` [s] later (policy(t) swaps it in); bit-reproducible;
+//     `latency` [s] later (policy(t) swaps it in), also when the latency exceeds the period:
+//     the policies in flight wait in a ring of ceil(latency / period) + 1; bit-reproducible;
 //   real time:   update() posts the observation to the MPC thread (mpc/mpc_thread.h) and
 //     returns; policy() is the newest the thread published (lock-free).
 // Model parameters that change between updates travel with each observation as one vector and
@@ -11,6 +12,7 @@
 
 #include <chrono>
 #include <memory>
+#include <vector>
 
 #include "aimpc/mpc/mpc.h"
 #include "aimpc/mpc/mpc_thread.h"
@@ -60,13 +62,19 @@ class MpcDriver {
   long failures() const;
 
  private:
+  void applyOldestPending();  // the oldest pending policy becomes the active one
+
   std::unique_ptr<mpc::Mpc> sync_;
   std::unique_ptr<mpc::MpcThread> thread_;
   ParameterSetter setter_;
   Eigen::VectorXd parameters_;  // parameter_size: the synchronous setter's argument
   double period_, latency_;
-  mpc::Policy active_, pending_;
-  double pending_from_ = -1.0;
+  mpc::Policy active_;
+  // policies published but not yet in force, oldest at pending_head_, in force from their
+  // pending_from_ [s]
+  std::vector<mpc::Policy> pending_;
+  std::vector<double> pending_from_;
+  size_t pending_head_ = 0, pending_count_ = 0;
   MpcUpdateInfo last_;
   long overruns_ = 0;
 };

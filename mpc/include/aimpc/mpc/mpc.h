@@ -4,9 +4,10 @@
 // time, runs `iterations_per_update` iterations (default 1, as the paper) and, when the solve
 // succeeded, publishes a new Policy. A failed warm-started update (the shifted solution rolled
 // out from the new state diverged, or the regularization limit was hit) is retried at once from
-// a cold start (solver reset: Riccati gains around the measured state), because a diverged warm
-// start would fail again at every later update. When that fails too (or the input is
-// non-finite) nothing is published: the last good policy stays in force.
+// a cold start (solver reset: Riccati gains around the measured state, the inputs that hold it
+// still, solver/hold_input.h), because a diverged warm start would fail again at every later
+// update. When that fails too (or the input is non-finite) nothing is published: the last good
+// policy stays in force.
 // Model parameters that change between updates are set on the problem's dynamics before
 // update(); nothing is rebuilt. No allocation per update after the first one.
 #pragma once

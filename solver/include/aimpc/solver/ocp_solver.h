@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "aimpc/ocp/problem.h"
+#include "aimpc/solver/hold_input.h"
 #include "aimpc/solver/interval_model.h"
 #include "aimpc/solver/riccati.h"
 #include "aimpc/solver/time_grid.h"
@@ -96,7 +97,13 @@ class OcpSolver {
   OcpSolver(const OcpSolver&) = delete;
   OcpSolver& operator=(const OcpSolver&) = delete;
 
-  // Fresh start: u_k = u_ref(t_k), K_k = 0 at the next solve.
+  // Fresh start at the next solve: x_k = x0, K_k = 0, u_k = u_ref(t_k) + du with du the input
+  // correction that holds x0 still (hold_input.h). mpc::Mpc resets after a failed warm solve:
+  // mid-task, e.g. leaning on a heavy door, the reference input (zero torques) lets the robot
+  // drop within the first interval, and the gains of the linearization around x0 then do not
+  // hold the first rollout (the heavy door with MRAC at a 2 ms MPC period failed 20 times in a
+  // row from there; with du it recovers). The first solve keeps u_ref: the user's guess for the
+  // start.
   void reset();
   // Up to `iterations` iterations from the measured (t0, x0).
   virtual SolverResult solve(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref,
@@ -111,6 +118,9 @@ class OcpSolver {
   const std::vector<Eigen::MatrixXd>& gains() const { return k_; }   // N, nu x nx
   const std::vector<int>& substeps() const { return substeps_; }     // N: RK4 substeps now
   bool hasSolution() const { return has_solution_; }
+  // The correction du the last cold start added to its guess's inputs (0 unless it followed a
+  // reset(); nu).
+  const Eigen::VectorXd& coldStartHold() const { return hold_du_; }
   double regularization() const { return mu_; }
 
  protected:
@@ -156,7 +166,8 @@ class OcpSolver {
   }
   // The start of solve(): kInvalid for a non-finite t0 or x0 (of the wrong size); kCold without a
   // solution or when t0 went back before the last solve's (the guess x_k = x0, u_k = u_ref(t_k),
-  // K_k = 0, substeps at their limit); kWarm otherwise, the solution shifted to t0.
+  // K_k = 0, substeps at their limit; after reset() u_k = u_ref(t_k) + du, du the input
+  // correction that holds x0 still, hold_input.h); kWarm otherwise, the solution shifted to t0.
   enum class Start { kInvalid, kCold, kWarm };
   Start begin(double t0, ocp::ConstVectorRef x0, const ocp::Reference& ref);
   // Substeps (and the pool's weights) from stiffness_ (adaptive) or their upper limit (reset).
@@ -184,6 +195,9 @@ class OcpSolver {
   std::vector<ocp::QuadraticApproximation> q_;
   ocp::QuadraticApproximation qf_;
   RiccatiRecursion riccati_;
+  HoldInputWorkspace hold_;  // the cold guess's hold input (hold_input.h)
+  Eigen::VectorXd hold_du_;
+  bool hold_after_reset_ = false;  // the next cold guess adds the hold input
 };
 
 template <class Riccati, class Search>
