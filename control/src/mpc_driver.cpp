@@ -61,6 +61,20 @@ void MpcDriver::update(double t, ocp::ConstVectorRef x, const ocp::Reference& re
   }
 }
 
+bool MpcDriver::popRealtimeUpdate(MpcUpdateInfo& out) {
+  mpc::UpdateRecord r;
+  if (!thread_ || !thread_->popRecord(r)) return false;
+  out.valid = true;
+  out.time = r.time;
+  out.solve_ms = r.solve_ms;
+  out.status = r.status;
+  out.iterations = r.iterations;
+  out.cost = r.cost;
+  out.published = r.published;
+  out.restarted = r.restarted;
+  return true;
+}
+
 void MpcDriver::waitForFirstUpdate() {
   if (thread_) thread_->waitForUpdates(1);
 }
@@ -93,6 +107,7 @@ MpcStatistics MpcDriver::statistics() const {
     s.failures = thread_->failures();
     s.overruns = thread_->overruns();
     s.not_started = thread_->skipped();
+    s.records_dropped = thread_->droppedRecords();
     s.solve_ms_p50 = thread_->solveTimePercentile(0.5);
     s.solve_ms_p99 = thread_->solveTimePercentile(0.99);
     s.solve_ms_max = thread_->maxSolveTime();

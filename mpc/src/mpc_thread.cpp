@@ -73,6 +73,14 @@ double MpcThread::solveTimePercentile(double p) const {
   return max_solve_ms_;
 }
 
+bool MpcThread::popRecord(UpdateRecord& out) {
+  const long tail = tail_.load(std::memory_order_relaxed);
+  if (tail == head_.load(std::memory_order_acquire)) return false;
+  out = records_[tail % kRecords];
+  tail_.store(tail + 1, std::memory_order_release);
+  return true;
+}
+
 void MpcThread::waitForUpdates(long n) {
   std::unique_lock<std::mutex> lock(mutex_);
   done_cv_.wait(lock, [&] { return updates_.load() >= n || stop_; });
@@ -108,6 +116,20 @@ void MpcThread::loop() {
       failures_.fetch_add(1);
     }
     if (seconds > period_) overruns_.fetch_add(1);
+    const long head = head_.load(std::memory_order_relaxed);
+    if (head - tail_.load(std::memory_order_acquire) < kRecords) {
+      UpdateRecord& r = records_[head % kRecords];
+      r.time = t;
+      r.solve_ms = 1e3 * seconds;
+      r.status = u.solve.status;
+      r.iterations = u.solve.iterations;
+      r.cost = u.solve.cost;
+      r.published = u.published;
+      r.restarted = u.restarted;
+      head_.store(head + 1, std::memory_order_release);
+    } else {
+      dropped_.fetch_add(1);
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
       const double ms = 1e3 * seconds;

@@ -77,7 +77,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   RunSummary r;
   r.mobile_base = robot.hasOmniwheels();
   EpisodeMetrics metrics(sc, robot, config.grasp_frame, r);
-  Recorder recorder(robot, o.realtime, sc.settle_time, log, timing);
+  Recorder recorder(robot, sc.settle_time, log, timing);
   recorder.writeHeaders();
 
   const double dt = world.timestep();
@@ -85,6 +85,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   const long steps = std::lround((sc.settle_time + sc.duration) / dt);
   std::vector<double> solve_ms;
   solve_ms.reserve(steps * dt / sc.mpc_period + 2);
+  control::MpcUpdateInfo realtime_update;  // real time: the MPC thread's records, for timing.csv
   const auto wall_start = Clock::now();
   for (long step = 0; step <= steps; ++step) {
     const double t = step * dt, tau = t - sc.settle_time;
@@ -122,6 +123,8 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
       recorder.timingRow(controller.lastMpcUpdate());
       solve_ms.push_back(controller.lastMpcUpdate().solve_ms);
     }
+    while (o.realtime && controller.popRealtimeMpcUpdate(realtime_update))
+      recorder.timingRow(realtime_update);
     if (faults.empty()) {
       world.act(command, tau);
     } else {
@@ -175,6 +178,8 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
                                   control::toString(e.trigger), e.value, e.limit, e.time,
                                   control::toString(e.action));
   }
+  while (o.realtime && controller.popRealtimeMpcUpdate(realtime_update))  // those of the end
+    recorder.timingRow(realtime_update);
   r.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   r.real_time_factor = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
   const control::MpcStatistics st = controller.mpcStatistics();
@@ -183,6 +188,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   r.mpc_restarts = st.restarts;
   r.mpc_exact_model_retries = st.exact_model_retries;
   r.mpc_not_started = st.not_started;
+  r.mpc_records_dropped = st.records_dropped;
   r.overruns = st.overruns;
   if (o.realtime) {
     r.solve_ms_p50 = st.solve_ms_p50;

@@ -30,13 +30,9 @@ std::string inputUnit(const model::RobotModel& planning, int k) {
   return slide ? "n" : "nm";
 }
 
-Recorder::Recorder(const model::RobotModel& planning, bool realtime, double settle_time,
-                   std::ostream& log, std::ostream& timing)
-    : planning_(planning),
-      realtime_(realtime),
-      settle_time_(settle_time),
-      log_(log),
-      timing_(timing) {}
+Recorder::Recorder(const model::RobotModel& planning, double settle_time, std::ostream& log,
+                   std::ostream& timing)
+    : planning_(planning), settle_time_(settle_time), log_(log), timing_(timing) {}
 
 void Recorder::writeHeaders() {
   const int nv = planning_.nv(), nu = planning_.nu();
@@ -89,7 +85,7 @@ void Recorder::logRow(double t, const Eigen::VectorXd& x, const Eigen::Vector3d&
   const Eigen::Vector3d& r = d.ee_reference;
   const model::EnvironmentParameters& e = d.environment;
   log_ << ',' << ee.x() << ',' << ee.y() << ',' << ee.z() << ',' << r.x() << ',' << r.y() << ','
-       << r.z() << ',' << tilt << ',' << (realtime_ ? kMpcStatusAsync : last_status_);
+       << r.z() << ',' << tilt << ',' << last_status_;
   log_ << ',' << e.virtual_force.x() << ',' << e.virtual_force.y() << ',' << e.virtual_force.z()
        << ',' << e.mass << ',' << e.damping << ',' << e.stiffness << ',' << e.static_force << ','
        << d.terms.feedback << ',' << d.terms.adaptive << ',' << d.force_applied.x() << ','
@@ -139,7 +135,10 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
     j["mpc_exact_model_retries"] = r.mpc_exact_model_retries;
   }
   j["overruns"] = r.overruns;
-  if (a.mpc_not_started) j["mpc_updates_not_started"] = r.mpc_not_started;
+  if (a.mpc_not_started) {
+    j["mpc_updates_not_started"] = r.mpc_not_started;
+    j["mpc_timing_rows_dropped"] = r.mpc_records_dropped;
+  }
   j["sim_time_s"] = r.sim_time;
   j["wall_time_s"] = r.wall_time;
   j["real_time_factor"] = r.real_time_factor;

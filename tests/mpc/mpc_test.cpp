@@ -194,6 +194,18 @@ TEST(MpcThread, SolvesInTheBackgroundAndPublishes) {
   ASSERT_FALSE(policy.empty());
   EXPECT_GE(policy.update_index, 1);
   EXPECT_EQ(runner.failures(), 0);
+  // one record per update, in order, with the observation's time
+  UpdateRecord r;
+  for (int i = 0; i <= 5; ++i) {
+    ASSERT_TRUE(runner.popRecord(r)) << i;
+    EXPECT_EQ(r.time, 0.005 * i);
+    EXPECT_TRUE(r.published);
+    EXPECT_TRUE(solver::succeeded(r.status));
+    EXPECT_GT(r.solve_ms, 0.0);
+    EXPECT_GT(r.cost, 0.0);
+  }
+  EXPECT_FALSE(runner.popRecord(r));
+  EXPECT_EQ(runner.droppedRecords(), 0);
   Eigen::VectorXd u(1);
   EXPECT_TRUE(policy.evaluate(0.03, Eigen::Vector2d(0.3, 0.0), u));
   EXPECT_LT(u[0], 0.0);  // pushes the pendulum back towards upright (theta = 0)
@@ -222,6 +234,9 @@ TEST(MpcThread, PostedParametersReachTheModelWithoutAllocation) {
     runner.postObservation(0.005 * i, x, Eigen::Vector2d(0.5, i));
     runner.waitForUpdates(i + 1);
     runner.setReference(p.ref);
+    UpdateRecord r;
+    while (runner.popRecord(r)) {
+    }
   }
   EXPECT_EQ(scope.count(), 0u);
   EXPECT_EQ(p.dyn->damping, 0.5);

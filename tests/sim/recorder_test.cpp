@@ -44,7 +44,7 @@ model::RobotModel slideAndHinge() {
 TEST(RecorderHeader, UnitsFollowTheDofTypeAndTheDrivenDof) {
   const model::RobotModel m = slideAndHinge();
   std::ostringstream log, timing;
-  Recorder(m, false, 2.0, log, timing).writeHeaders();
+  Recorder(m, 2.0, log, timing).writeHeaders();
   const std::vector<std::string> h = split(firstLine(log.str()));
   const std::set<std::string> names(h.begin(), h.end());
   EXPECT_EQ(h[0], "time_s");
@@ -94,7 +94,7 @@ TEST(RecorderHeader, UnitsFollowTheDofTypeAndTheDrivenDof) {
 TEST(RecorderTiming, StatusIsTheSolverStatusAsAnInteger) {
   const model::RobotModel m = slideAndHinge();
   std::ostringstream log, timing;
-  Recorder r(m, false, 0.0, log, timing);
+  Recorder r(m, 0.0, log, timing);
   r.writeHeaders();
   control::MpcUpdateInfo u;
   u.time = 0.005;

@@ -34,6 +34,7 @@ struct MpcStatistics {
   long updates = 0, failures = 0, restarts = 0, overruns = 0;
   long exact_model_retries = 0;  // synchronous only (Mpc::exactModelRetries)
   long not_started = 0;          // real time: observations replaced before an update took them
+  long records_dropped = 0;      // real time: updates the record ring had no room for
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;  // real time only
 };
 
@@ -56,6 +57,9 @@ class MpcDriver {
 
   bool realtime() const { return thread_ != nullptr; }
   const MpcUpdateInfo& lastUpdate() const { return last_; }
+  // Real time: the oldest update of the MPC thread not taken yet (mpc::MpcThread::popRecord),
+  // for the caller's log; false when there is none, and always when synchronous (lastUpdate()).
+  bool popRealtimeUpdate(MpcUpdateInfo& out);
   MpcStatistics statistics() const;
   // Updates done and failed so far (cheap: no percentiles; from the thread in real time).
   long updates() const;

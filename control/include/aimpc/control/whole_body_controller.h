@@ -129,6 +129,8 @@ class WholeBodyController {
   const Eigen::VectorXd& startState() const { return x_start_; }
   const ControllerDiagnostics& diagnostics() const { return diag_; }
   const MpcUpdateInfo& lastMpcUpdate() const { return mpc_->lastUpdate(); }
+  // Real time: the next finished update of the MPC thread for the log (MpcDriver).
+  bool popRealtimeMpcUpdate(MpcUpdateInfo& out) { return mpc_->popRealtimeUpdate(out); }
   MpcStatistics mpcStatistics() const { return mpc_->statistics(); }
   const SafetySupervisor& safety() const { return supervisor_; }
   Mode mode() const { return modes_.mode(); }

@@ -3,7 +3,9 @@
 // (policy_exchange.h). The thread solves for the newest observation as soon as it is free;
 // observations that arrive while it solves replace each other (only the newest is used): each
 // replaced one is an update that never started (skipped()). An update that takes longer than
-// `period` counts as an overrun.
+// `period` counts as an overrun. Every finished update leaves a record (UpdateRecord: time,
+// solve time, status) in a lock-free ring that the control side drains for its log
+// (popRecord), so that a real-time run logs each update as a synchronous one does.
 #pragma once
 
 #include <atomic>
@@ -17,6 +19,16 @@
 #include "aimpc/mpc/policy_exchange.h"
 
 namespace aimpc::mpc {
+
+// One finished update of the MPC thread.
+struct UpdateRecord {
+  double time = 0.0;      // [s] time of the observation it solved from
+  double solve_ms = 0.0;  // [ms] wall time of the update, a cold-start retry included
+  solver::SolverStatus status = solver::SolverStatus::kConverged;  // of the retry, if any
+  int iterations = 0;
+  double cost = 0.0;
+  bool published = false, restarted = false;
+};
 
 class MpcThread {
  public:
@@ -50,6 +62,12 @@ class MpcThread {
   double maxSolveTime() const { return max_solve_ms_; }
   // Blocks until at least n updates finished (for start-up and tests).
   void waitForUpdates(long n);
+  // Control side (one caller): the oldest finished update not taken yet, in update order; false
+  // when there is none. Lock-free and allocation-free. The ring holds kRecords updates (16 s at
+  // 500 Hz); an update that finds it full is not recorded and counts in droppedRecords().
+  bool popRecord(UpdateRecord& out);
+  long droppedRecords() const { return dropped_.load(); }
+  static constexpr long kRecords = 8192;
 
  private:
   void loop();
@@ -68,6 +86,10 @@ class MpcThread {
   static constexpr int kBins = 2000;  // 1.01^k us, last = overflow
   std::vector<long> histogram_ = std::vector<long>(kBins, 0);
   double max_solve_ms_ = 0.0;
+  // single producer (the MPC thread), single consumer (popRecord): head_ and tail_ count the
+  // records written and taken
+  std::vector<UpdateRecord> records_ = std::vector<UpdateRecord>(kRecords);
+  std::atomic<long> head_{0}, tail_{0}, dropped_{0};
   std::thread thread_;
 };
 

@@ -79,6 +79,7 @@ struct RunSummary {
   long mpc_restarts = 0;             // warm starts that failed and were re-solved from a cold start
   long mpc_exact_model_retries = 0;  // SLQ rollouts retried with the exact models' gains
   long mpc_not_started = 0;          // real time: observations no update took (a busy MPC thread)
+  long mpc_records_dropped = 0;      // real time: updates missing from timing.csv (a full ring)
   std::string final_mode = "balance";  // the controller's mode at the end
   bool mobile_base = false;  // the robot balances on a ball (tilt, drift, ball estimate apply)
   // during the settle phase (not part of the task metrics)
@@ -139,7 +140,7 @@ struct ApplicableMetrics {
   bool environment = false;      // environment: an interaction controller
   bool disturbance = false;      // ee_force_applied_n: a non-zero disturbance force
   bool mpc_restarts = false;     // sync mode
-  bool mpc_not_started = false;  // real-time mode
+  bool mpc_not_started = false;  // real-time mode (also mpc_timing_rows_dropped)
 };
 ApplicableMetrics applicableMetrics(const RunOptions& options, const RunSummary& summary);
 

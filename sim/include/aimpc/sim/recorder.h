@@ -24,8 +24,7 @@ namespace aimpc::sim {
 // mpc_status in log.csv and status in timing.csv: the solver::SolverStatus value as an integer
 // (0 converged, 1 iteration limit, 2 no descent, 3 non-finite, 4 regularization limit), or one
 // of these codes of the recorder's own.
-inline constexpr int kMpcStatusNone = -1;   // no synchronous MPC update yet
-inline constexpr int kMpcStatusAsync = -2;  // real-time mode: the MPC thread's updates, not logged
+inline constexpr int kMpcStatusNone = -1;  // no MPC update recorded yet
 int mpcStatusCode(solver::SolverStatus status);
 
 // Unit suffix of a dof's position and rate columns ("m", "m_s" or "rad", "rad_s"), of an input's
@@ -37,19 +36,20 @@ std::string inputUnit(const model::RobotModel& planning, int input);
 class Recorder {
  public:
   // settle_time [s]: the scenario's, subtracted from time for the task_time_s column.
-  Recorder(const model::RobotModel& planning, bool realtime, double settle_time, std::ostream& log,
+  Recorder(const model::RobotModel& planning, double settle_time, std::ostream& log,
            std::ostream& timing);
   void writeHeaders();
   // One log row at time t [s]: the truth x, the world, the controller's last tick.
   void logRow(double t, const Eigen::VectorXd& x_true, const Eigen::Vector3d& ee_true,
               double tilt_deg, double door_true_deg, const Eigen::Vector3d& grasp_force,
               const World& world, const control::WholeBodyController& controller);
+  // One timing.csv row per MPC update (synchronous: each update; real time: each record of the
+  // MPC thread, in update order); the log's mpc_status is the latest one's.
   void timingRow(const control::MpcUpdateInfo& update);
   void flush();
 
  private:
   const model::RobotModel& planning_;
-  bool realtime_;
   double settle_time_;
   std::ostream& log_;
   std::ostream& timing_;
