@@ -138,6 +138,10 @@ foreach(module ${AIMPC_MODULES})
   if(AIMPC_NATIVE_ARCH)
     target_compile_options(${t} PUBLIC -march=native -mno-avx512f)
   endif()
+  # Every Eigen heap block starts on a 64-byte cache line (Eigen's default: the SIMD width), so
+  # that per-interval matrices written by different worker threads never share a line (false
+  # sharing; solver/ocp_solver.h). Static alignment is unchanged. Public: Eigen's ABI.
+  target_compile_definitions(${t} PUBLIC EIGEN_MAX_ALIGN_BYTES=64)
   get_target_property(module_dir ${t} SOURCE_DIR)
   install(DIRECTORY ${module_dir}/include/ DESTINATION ${AIMPC_INSTALL_INCLUDEDIR})
   list(APPEND _aimpc_targets ${t})

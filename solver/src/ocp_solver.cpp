@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 
 #include "aimpc/model/all_finite.h"
 #include "aimpc/solver/slq_solver.h"
@@ -64,8 +66,30 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
   substep_weights_.assign(n_, 0.0);
   stiffness_.assign(n_, 0.0);
   adaptSubsteps(false);
-  for (int w = 0; w < pool_.threads(); ++w)
-    workers_.push_back(std::make_unique<Worker>(problem));
+  // Each worker's data (written at every dynamics and cost evaluation) comes from a malloc
+  // arena of its own: worker w > 0 allocates it in its pool thread, worker 0 (the calling
+  // thread's) in a short-lived thread of its own. Allocated here, in the main arena, the
+  // workers' small objects filled heap holes beside each other's and beside the per-interval
+  // arrays (a_, b_, q_, the nodes) that the other thread writes, and shared cache lines with
+  // them: on two threads each interval model took up to 1.5 times as long (false sharing;
+  // `aimpc bench mpc`, SQP manipulator 0.43 -> 0.29 ms with the per-interval blocks on lines of
+  // their own too, EIGEN_MAX_ALIGN_BYTES=64 in CMakeLists.txt).
+  workers_.resize(pool_.threads());
+  std::vector<std::exception_ptr> errors(pool_.threads());
+  auto build = [&](int worker) {
+    try {
+      workers_[worker] = std::make_unique<Worker>(problem);
+    } catch (...) {
+      errors[worker] = std::current_exception();
+    }
+  };
+  auto make = [&](int worker, int, int) {
+    if (worker > 0) build(worker);
+  };
+  pool_.parallelFor(pool_.threads(), make);
+  std::thread([&] { build(0); }).join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   t_.assign(n_ + 1, 0.0);
   offsets_.assign(n_ + 1, 0.0);
   for (int k = 0; k < n_; ++k)

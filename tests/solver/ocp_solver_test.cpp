@@ -345,6 +345,30 @@ TEST_P(OcpSolverContract, RejectsANegativeIntegrationStep) {
   }
 }
 
+// The workers' data is built in their own threads (ocp_solver.cpp): a dynamics whose data cannot
+// be made throws from the solver's constructor, on one thread and on two, as it would inline.
+class UnbuildableDynamics : public PendulumDynamics {
+ public:
+  std::unique_ptr<ocp::DynamicsData> createData() const override {
+    throw std::runtime_error("no data for this dynamics");
+  }
+};
+
+TEST_P(OcpSolverContract, WorkerDataFailuresReachTheCaller) {
+  ocp::OptimalControlProblem p;
+  p.dynamics = std::make_shared<UnbuildableDynamics>();
+  for (int threads : {1, 2}) {
+    SolverSettings settings;
+    settings.threads = threads;
+    try {
+      make(p, TimeGrid::uniform(10, 1.0), settings);
+      FAIL() << "no exception, " << threads << " thread(s)";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "no data for this dynamics");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace aimpc::solver
 
