@@ -71,9 +71,10 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
   // thread's) in a short-lived thread of its own. Allocated here, in the main arena, the
   // workers' small objects filled heap holes beside each other's and beside the per-interval
   // arrays (a_, b_, q_, the nodes) that the other thread writes, and shared cache lines with
-  // them: on two threads each interval model took up to 1.5 times as long (false sharing;
-  // `aimpc bench mpc`, SQP manipulator 0.43 -> 0.29 ms with the per-interval blocks on lines of
-  // their own too, EIGEN_MAX_ALIGN_BYTES=64 in CMakeLists.txt).
+  // them: on two threads each interval model took up to 1.5 times as long (false sharing).
+  // With the per-interval blocks on cache lines of their own too (EIGEN_MAX_ALIGN_BYTES=64,
+  // CMakeLists.txt) `aimpc bench mpc`'s two-thread SQP went from 0.41 to 0.35 ms (manipulator;
+  // docs/results.md, MPC update time).
   workers_.resize(pool_.threads());
   std::vector<std::exception_ptr> errors(pool_.threads());
   auto build = [&](int worker) {
