@@ -50,6 +50,7 @@ void MpcDriver::update(double t, ocp::ConstVectorRef x, const ocp::Reference& re
   last_.cost = up.solve.cost;
   last_.published = up.published;
   last_.restarted = up.restarted;
+  last_.exact_model_retry = up.solve.exact_model_retry;
   if (last_.solve_ms > 1e3 * period_) ++overruns_;
   if (up.published) {
     // a full ring (updates faster than the period): the oldest takes effect now, early
@@ -72,6 +73,7 @@ bool MpcDriver::popRealtimeUpdate(MpcUpdateInfo& out) {
   out.cost = r.cost;
   out.published = r.published;
   out.restarted = r.restarted;
+  out.exact_model_retry = r.exact_model_retry;
   return true;
 }
 

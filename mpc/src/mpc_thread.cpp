@@ -126,6 +126,7 @@ void MpcThread::loop() {
       r.cost = u.solve.cost;
       r.published = u.published;
       r.restarted = u.restarted;
+      r.exact_model_retry = u.solve.exact_model_retry;
       head_.store(head + 1, std::memory_order_release);
     } else {
       dropped_.fetch_add(1);

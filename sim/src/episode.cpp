@@ -50,7 +50,6 @@ ApplicableMetrics applicableMetrics(const RunOptions& o, const RunSummary& r) {
   a.lift = t == TaskType::kLift;
   a.environment = o.controller != nullptr;
   a.disturbance = !o.scenario.disturbance_force.isZero(0.0);
-  a.mpc_restarts = !o.realtime;
   a.mpc_not_started = o.realtime;
   return a;
 }
@@ -86,6 +85,12 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
   std::vector<double> solve_ms;
   solve_ms.reserve(steps * dt / sc.mpc_period + 2);
   control::MpcUpdateInfo realtime_update;  // real time: the MPC thread's records, for timing.csv
+  long realtime_restarts = 0, realtime_retries = 0;
+  auto recordRealtime = [&](const control::MpcUpdateInfo& u) {
+    recorder.timingRow(u);
+    realtime_restarts += u.restarted;
+    realtime_retries += u.exact_model_retry;
+  };
   const auto wall_start = Clock::now();
   for (long step = 0; step <= steps; ++step) {
     const double t = step * dt, tau = t - sc.settle_time;
@@ -124,7 +129,7 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
       solve_ms.push_back(controller.lastMpcUpdate().solve_ms);
     }
     while (o.realtime && controller.popRealtimeMpcUpdate(realtime_update))
-      recorder.timingRow(realtime_update);
+      recordRealtime(realtime_update);
     if (faults.empty()) {
       world.act(command, tau);
     } else {
@@ -179,14 +184,15 @@ RunSummary runEpisode(const RunOptions& o, std::ostream& log, std::ostream& timi
                                   control::toString(e.action));
   }
   while (o.realtime && controller.popRealtimeMpcUpdate(realtime_update))  // those of the end
-    recorder.timingRow(realtime_update);
+    recordRealtime(realtime_update);
   r.wall_time = std::chrono::duration<double>(Clock::now() - wall_start).count();
   r.real_time_factor = r.wall_time > 0 ? r.sim_time / r.wall_time : 0.0;
   const control::MpcStatistics st = controller.mpcStatistics();
   r.mpc_updates = st.updates;
   r.mpc_failures = st.failures;
-  r.mpc_restarts = st.restarts;
-  r.mpc_exact_model_retries = st.exact_model_retries;
+  // real time: counted over the updates recorded in timing.csv
+  r.mpc_restarts = o.realtime ? realtime_restarts : st.restarts;
+  r.mpc_exact_model_retries = o.realtime ? realtime_retries : st.exact_model_retries;
   r.mpc_not_started = st.not_started;
   r.mpc_records_dropped = st.records_dropped;
   r.overruns = st.overruns;

@@ -130,10 +130,8 @@ std::string summaryJson(const RunOptions& o, const RunSummary& r) {
   j["mpc_solve_ms"] = {{"p50", r.solve_ms_p50}, {"p99", r.solve_ms_p99}, {"max", r.solve_ms_max}};
   j["mpc_updates"] = r.mpc_updates;
   j["mpc_failures"] = r.mpc_failures;
-  if (a.mpc_restarts) {
-    j["mpc_restarts"] = r.mpc_restarts;
-    j["mpc_exact_model_retries"] = r.mpc_exact_model_retries;
-  }
+  j["mpc_restarts"] = r.mpc_restarts;
+  j["mpc_exact_model_retries"] = r.mpc_exact_model_retries;
   j["overruns"] = r.overruns;
   if (a.mpc_not_started) {
     j["mpc_updates_not_started"] = r.mpc_not_started;

@@ -206,6 +206,14 @@ TEST(MpcThread, SolvesInTheBackgroundAndPublishes) {
   }
   EXPECT_FALSE(runner.popRecord(r));
   EXPECT_EQ(runner.droppedRecords(), 0);
+  // a poisoned evaluation makes the next update restart from a cold start: its record says so
+  p.dyn->nan_evaluations = 1;
+  runner.postObservation(0.03, Eigen::Vector2d(0.3, 0.0));
+  runner.waitForUpdates(7);
+  ASSERT_TRUE(runner.popRecord(r));
+  EXPECT_EQ(r.time, 0.03);
+  EXPECT_TRUE(r.restarted);
+  EXPECT_TRUE(r.published);
   Eigen::VectorXd u(1);
   EXPECT_TRUE(policy.evaluate(0.03, Eigen::Vector2d(0.3, 0.0), u));
   EXPECT_LT(u[0], 0.0);  // pushes the pendulum back towards upright (theta = 0)

@@ -28,6 +28,7 @@ struct MpcUpdateInfo {
   int iterations = 0;
   double cost = 0.0;
   bool published = false, restarted = false;
+  bool exact_model_retry = false;  // the SLQ retried its rollout with the exact models' gains
 };
 
 struct MpcStatistics {

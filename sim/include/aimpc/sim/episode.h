@@ -76,10 +76,11 @@ struct RunSummary {
   double sim_time = 0.0, wall_time = 0.0, real_time_factor = 0.0;  // [s], [s], sim / wall
   double solve_ms_p50 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   long mpc_updates = 0, mpc_failures = 0, overruns = 0;
-  long mpc_restarts = 0;             // warm starts that failed and were re-solved from a cold start
-  long mpc_exact_model_retries = 0;  // SLQ rollouts retried with the exact models' gains
-  long mpc_not_started = 0;          // real time: observations no update took (a busy MPC thread)
-  long mpc_records_dropped = 0;      // real time: updates missing from timing.csv (a full ring)
+  long mpc_restarts = 0;  // warm starts that failed and were re-solved from a cold start (real
+                          // time: of the updates in timing.csv)
+  long mpc_exact_model_retries = 0;    // SLQ rollouts retried with the exact models' gains
+  long mpc_not_started = 0;            // real time: observations no update took (a busy MPC thread)
+  long mpc_records_dropped = 0;        // real time: updates missing from timing.csv (a full ring)
   std::string final_mode = "balance";  // the controller's mode at the end
   bool mobile_base = false;  // the robot balances on a ball (tilt, drift, ball estimate apply)
   // during the settle phase (not part of the task metrics)
@@ -139,7 +140,6 @@ struct ApplicableMetrics {
   bool lift = false;             // lift: lift
   bool environment = false;      // environment: an interaction controller
   bool disturbance = false;      // ee_force_applied_n: a non-zero disturbance force
-  bool mpc_restarts = false;     // sync mode
   bool mpc_not_started = false;  // real-time mode (also mpc_timing_rows_dropped)
 };
 ApplicableMetrics applicableMetrics(const RunOptions& options, const RunSummary& summary);
