@@ -7,7 +7,7 @@
 // Model parameters that change between updates travel with each observation as one vector and
 // are handed to `setter` right before the update that uses them (in the caller's thread when
 // synchronous, in the MPC thread in real time), so the problem is never touched by two threads.
-// No allocation per update after the first one.
+// No allocation per update after the first ones (one per slot of the synchronous ring).
 #pragma once
 
 #include <chrono>
