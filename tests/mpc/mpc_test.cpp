@@ -201,7 +201,7 @@ TEST(MpcThread, SolvesInTheBackgroundAndPublishes) {
     EXPECT_EQ(r.time, 0.005 * i);
     EXPECT_TRUE(r.published);
     EXPECT_TRUE(solver::succeeded(r.status));
-    EXPECT_GT(r.solve_ms, 0.0);
+    EXPECT_EQ(r.iterations, 1);  // iterations_per_update (solve_ms, a wall time, is not asserted)
     EXPECT_GT(r.cost, 0.0);
   }
   EXPECT_FALSE(runner.popRecord(r));

@@ -46,13 +46,16 @@ TEST(RealTime, MiacPushTracksWithTheEnvironmentTermsInTheMpcThread) {
   while (std::getline(tin, tline)) {
     std::istringstream fields(tline);
     double time = 0.0, ms = 0.0;
-    int status = -9;
+    int status = -9, iterations = 0;
     char comma = 0;
-    fields >> time >> comma >> ms >> comma >> status;
+    fields >> time >> comma >> ms >> comma >> status >> comma >> iterations;
     EXPECT_GT(time, last_time) << tline;
-    EXPECT_GT(ms, 0.0) << tline;
     last_time = time;
-    if (status == 0 || status == 1 || status == 2) ++succeeded_rows;
+    if (status == 0 || status == 1 || status == 2) {
+      ++succeeded_rows;
+      // iterations_per_update; solve_ms, a wall time, is not asserted
+      EXPECT_EQ(iterations, 1) << tline;
+    }
     ++timing_rows;
   }
   // the last few updates may finish after the run's final drain
