@@ -42,15 +42,9 @@ void MpcDriver::update(double t, ocp::ConstVectorRef x, const ocp::Reference& re
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const mpc::MpcUpdate up = sync_->update(t, x, ref);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  static_cast<mpc::UpdateRecord&>(last_) = mpc::recordOf(t, ms, up);
   last_.valid = true;
-  last_.time = t;
-  last_.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  last_.status = up.solve.status;
-  last_.iterations = up.solve.iterations;
-  last_.cost = up.solve.cost;
-  last_.published = up.published;
-  last_.restarted = up.restarted;
-  last_.exact_model_retry = up.solve.exact_model_retry;
   if (last_.solve_ms > 1e3 * period_) ++overruns_;
   if (up.published) {
     // a full ring (updates faster than the period): the oldest takes effect now, early
@@ -63,17 +57,8 @@ void MpcDriver::update(double t, ocp::ConstVectorRef x, const ocp::Reference& re
 }
 
 bool MpcDriver::popRealtimeUpdate(MpcUpdateInfo& out) {
-  mpc::UpdateRecord r;
-  if (!thread_ || !thread_->popRecord(r)) return false;
+  if (!thread_ || !thread_->popRecord(out)) return false;  // out is an mpc::UpdateRecord
   out.valid = true;
-  out.time = r.time;
-  out.solve_ms = r.solve_ms;
-  out.status = r.status;
-  out.iterations = r.iterations;
-  out.cost = r.cost;
-  out.published = r.published;
-  out.restarted = r.restarted;
-  out.exact_model_retry = r.exact_model_retry;
   return true;
 }
 

@@ -24,7 +24,6 @@ RobotData::RobotData(const RobotModel& model)
       aba_force(model.nv(), Vector6d::Zero()),
       aba_u(model.nv(), Vector6d::Zero()),
       aba_bias_acceleration(model.nv(), Vector6d::Zero()),
-      aba_d_inv(Eigen::VectorXd::Zero(model.nv())),
       aba_torque(Eigen::VectorXd::Zero(model.nv())),
       tau(Eigen::VectorXd::Zero(model.nv())),
       bias(Eigen::VectorXd::Zero(model.nv())),

@@ -9,6 +9,19 @@ void copySolution(const solver::OcpSolver& s, Policy& p) {
   p.gains = s.gains();
 }
 
+UpdateRecord recordOf(double t, double solve_ms, const MpcUpdate& u) {
+  UpdateRecord r;
+  r.time = t;
+  r.solve_ms = solve_ms;
+  r.status = u.solve.status;
+  r.iterations = u.solve.iterations;
+  r.cost = u.solve.cost;
+  r.published = u.published;
+  r.restarted = u.restarted;
+  r.exact_model_retry = u.solve.exact_model_retry;
+  return r;
+}
+
 Mpc::Mpc(const ocp::OptimalControlProblem& problem, MpcSettings settings)
     : settings_(std::move(settings)),
       solver_(solver::makeOcpSolver(problem, settings_.grid, settings_.solver)) {}

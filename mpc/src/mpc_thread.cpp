@@ -118,15 +118,7 @@ void MpcThread::loop() {
     if (seconds > period_) overruns_.fetch_add(1);
     const long head = head_.load(std::memory_order_relaxed);
     if (head - tail_.load(std::memory_order_acquire) < kRecords) {
-      UpdateRecord& r = records_[head % kRecords];
-      r.time = t;
-      r.solve_ms = 1e3 * seconds;
-      r.status = u.solve.status;
-      r.iterations = u.solve.iterations;
-      r.cost = u.solve.cost;
-      r.published = u.published;
-      r.restarted = u.restarted;
-      r.exact_model_retry = u.solve.exact_model_retry;
+      records_[head % kRecords] = recordOf(t, 1e3 * seconds, u);
       head_.store(head + 1, std::memory_order_release);
     } else {
       dropped_.fetch_add(1);

@@ -19,16 +19,9 @@
 
 namespace aimpc::control {
 
-// The last synchronous update, for logs (timing.csv) and statistics.
-struct MpcUpdateInfo {
+// An update for logs (timing.csv) and statistics; valid once there was one.
+struct MpcUpdateInfo : mpc::UpdateRecord {
   bool valid = false;
-  double time = 0.0;      // [s] observation time
-  double solve_ms = 0.0;  // [ms] wall time of the update
-  solver::SolverStatus status = solver::SolverStatus::kConverged;
-  int iterations = 0;
-  double cost = 0.0;
-  bool published = false, restarted = false;
-  bool exact_model_retry = false;  // the SLQ retried its rollout with the exact models' gains
 };
 
 struct MpcStatistics {

@@ -36,7 +36,6 @@ struct RobotData {
   std::vector<Vector6d> aba_force;              // pA_i [N m; N]
   std::vector<Vector6d> aba_u;                  // U_i = IA_i s_i, then U_i / D_i
   std::vector<Vector6d> aba_bias_acceleration;  // c_i = V_i x s_i v_i
-  Eigen::VectorXd aba_d_inv;                    // 1 / D_i, D_i = s_i . U_i + armature_i
   Eigen::VectorXd aba_torque;                   // (u_i - U_i . c_i) / D_i
 
   // --- generalized results, sizes nv / nu ---

@@ -32,6 +32,19 @@ struct MpcUpdate {
   bool restarted = false;  // the warm start failed and this update solved from a cold start
 };
 
+// One finished update, for logs (timing.csv) and statistics.
+struct UpdateRecord {
+  double time = 0.0;      // [s] time of the observation it solved from
+  double solve_ms = 0.0;  // [ms] wall time of the update, a cold-start retry included
+  solver::SolverStatus status = solver::SolverStatus::kConverged;  // of the retry, if any
+  int iterations = 0;
+  double cost = 0.0;
+  bool published = false, restarted = false;
+  bool exact_model_retry = false;  // the SLQ retried its rollout with the exact models' gains
+};
+// The record of update u from the observation at t [s] that took solve_ms [ms].
+UpdateRecord recordOf(double t, double solve_ms, const MpcUpdate& u);
+
 class Mpc {
  public:
   Mpc(const ocp::OptimalControlProblem& problem, MpcSettings settings);

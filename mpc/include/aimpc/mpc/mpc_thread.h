@@ -20,17 +20,6 @@
 
 namespace aimpc::mpc {
 
-// One finished update of the MPC thread.
-struct UpdateRecord {
-  double time = 0.0;      // [s] time of the observation it solved from
-  double solve_ms = 0.0;  // [ms] wall time of the update, a cold-start retry included
-  solver::SolverStatus status = solver::SolverStatus::kConverged;  // of the retry, if any
-  int iterations = 0;
-  double cost = 0.0;
-  bool published = false, restarted = false;
-  bool exact_model_retry = false;  // the SLQ retried its rollout with the exact models' gains
-};
-
 class MpcThread {
  public:
   // Applies model parameters (posted with an observation) in the MPC thread, between updates.
