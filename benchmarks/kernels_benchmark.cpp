@@ -1,12 +1,17 @@
-// The kernels of one MPC update on the shipped ballbot planning model (16 states, 6 inputs), each
-// timed alone: forward dynamics (the rollouts' RK4 stages), its derivatives (the interval
-// models'), one interval model per linearization scheme, the cost quadratization of the robot
-// problem and the Riccati recursion over the shipped 40-interval grid. States are seeded random
-// (the same every run). `aimpc bench mpc` times the whole update in closed loop; this says where
-// its time goes.
+// The kernels of one MPC update on the shipped ballbot planning models, each timed alone, with
+// robot:0 the manipulator (planning/ballbot.xml: 16 states, 6 inputs; `aimpc bench mpc`) and
+// robot:1 the arm-less base (planning/ballbot_base.xml: 10 states, 3 inputs;
+// `--problem ballbot-base`): forward dynamics (the rollouts' RK4 stages), its derivatives (the
+// interval models'), one interval model per linearization scheme, the cost quadratization of the
+// robot problem and the Riccati recursion over the shipped 40-interval grid. States are seeded
+// random (the same every run). `aimpc bench mpc` times the whole update in closed loop; this says
+// where its time goes.
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "aimpc/model/forward_dynamics.h"
 #include "aimpc/ocp/robot_dynamics.h"
@@ -21,10 +26,14 @@ namespace {
 using namespace aimpc;
 
 struct Ballbot {
-  sim::MjModelPtr mj = sim::loadModel(sim::planningModelPath());
-  model::RobotModel robot = sim::buildRobotModel(mj.get());
+  sim::MjModelPtr mj;
+  model::RobotModel robot;
   Eigen::VectorXd x, u;
-  Ballbot() : x(robot.nx()), u(robot.nu()) {
+  Ballbot(const std::string& file, std::vector<std::string> frames)
+      : mj(sim::loadModel(file)),
+        robot(sim::buildRobotModel(mj.get(), sim::RobotModelOptions{std::move(frames)})),
+        x(robot.nx()),
+        u(robot.nu()) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> uni(-0.2, 0.2);
     for (int i = 0; i < x.size(); ++i)
@@ -34,13 +43,15 @@ struct Ballbot {
   }
 };
 
-Ballbot& ballbot() {
-  static Ballbot b;
-  return b;
+// robot:0 the manipulator, robot:1 the base
+Ballbot& ballbot(const benchmark::State& state) {
+  static Ballbot manipulator(sim::planningModelPath(), {"grasp"});
+  static Ballbot base(sim::modelsDirectory() + "/planning/ballbot_base.xml", {});
+  return state.range(0) == 0 ? manipulator : base;
 }
 
 void forwardDynamics(benchmark::State& state) {
-  Ballbot& b = ballbot();
+  Ballbot& b = ballbot(state);
   model::RobotData data(b.robot);
   const int nv = b.robot.nv();
   for (auto _ : state) {
@@ -48,10 +59,10 @@ void forwardDynamics(benchmark::State& state) {
     benchmark::DoNotOptimize(data.qdd.data());
   }
 }
-BENCHMARK(forwardDynamics);
+BENCHMARK(forwardDynamics)->ArgName("robot")->DenseRange(0, 1);
 
 void forwardDynamicsDerivatives(benchmark::State& state) {
-  Ballbot& b = ballbot();
+  Ballbot& b = ballbot(state);
   model::RobotData data(b.robot);
   Eigen::MatrixXd a(b.robot.nx(), b.robot.nx()), bm(b.robot.nx(), b.robot.nu());
   for (auto _ : state) {
@@ -59,17 +70,17 @@ void forwardDynamicsDerivatives(benchmark::State& state) {
     benchmark::DoNotOptimize(a.data());
   }
 }
-BENCHMARK(forwardDynamicsDerivatives);
+BENCHMARK(forwardDynamicsDerivatives)->ArgName("robot")->DenseRange(0, 1);
 
-// One interval of 0.03 s with range(1) RK4 substeps; range(0) the solver::Linearization.
+// One interval of 0.03 s with range(2) RK4 substeps; range(1) the solver::Linearization.
 void intervalModel(benchmark::State& state) {
-  Ballbot& b = ballbot();
+  Ballbot& b = ballbot(state);
   const ocp::RobotDynamics f(b.robot);
   auto data = f.createData();
   solver::IntervalWorkspace w(f.nx(), f.nu());
   Eigen::MatrixXd ad(f.nx(), f.nx()), bd(f.nx(), f.nu());
-  const auto method = static_cast<solver::Linearization>(state.range(0));
-  const int substeps = static_cast<int>(state.range(1));
+  const auto method = static_cast<solver::Linearization>(state.range(1));
+  const int substeps = static_cast<int>(state.range(2));
   double stiffness = 0.0;
   for (auto _ : state) {
     solver::linearizeInterval(f, *data, method, 0.0, b.x, b.u, 0.03, substeps, w, nullptr, ad, bd,
@@ -78,16 +89,15 @@ void intervalModel(benchmark::State& state) {
   }
 }
 BENCHMARK(intervalModel)
-    ->ArgNames({"method", "substeps"})
-    ->Args({static_cast<int>(solver::Linearization::kExactRk4), 1})
-    ->Args({static_cast<int>(solver::Linearization::kExactRk4), 2})
-    ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 1})
-    ->Args({static_cast<int>(solver::Linearization::kNodeRk4), 2})
-    ->Args({static_cast<int>(solver::Linearization::kMidpointRk4), 1})
-    ->Args({static_cast<int>(solver::Linearization::kMidpointRk4), 2});
+    ->ArgNames({"robot", "method", "substeps"})
+    ->ArgsProduct({{0, 1},
+                   {static_cast<int>(solver::Linearization::kExactRk4),
+                    static_cast<int>(solver::Linearization::kNodeRk4),
+                    static_cast<int>(solver::Linearization::kMidpointRk4)},
+                   {1, 2}});
 
 void runningQuadratic(benchmark::State& state) {
-  Ballbot& b = ballbot();
+  Ballbot& b = ballbot(state);
   const auto problem = ocp::makeRobotProblem(b.robot, ocp::defaultRobotProblemSettings(b.robot));
   ocp::ProblemData data = ocp::createProblemData(problem);
   ocp::Reference ref(b.robot.nx(), b.robot.nu());
@@ -98,12 +108,12 @@ void runningQuadratic(benchmark::State& state) {
     benchmark::DoNotOptimize(q.dxx.data());
   }
 }
-BENCHMARK(runningQuadratic);
+BENCHMARK(runningQuadratic)->ArgName("robot")->DenseRange(0, 1);
 
 // The backward pass over 40 intervals of the shipped sizes, at the interval models and cost
 // quadratization of one random state.
 void riccatiBackward(benchmark::State& state) {
-  Ballbot& b = ballbot();
+  Ballbot& b = ballbot(state);
   const int nx = b.robot.nx(), nu = b.robot.nu(), n = 40;
   const ocp::RobotDynamics f(b.robot);
   auto data = f.createData();
@@ -131,7 +141,7 @@ void riccatiBackward(benchmark::State& state) {
     benchmark::DoNotOptimize(k[0].data());
   }
 }
-BENCHMARK(riccatiBackward);
+BENCHMARK(riccatiBackward)->ArgName("robot")->DenseRange(0, 1);
 
 }  // namespace
 
