@@ -91,6 +91,7 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
   std::thread([&] { build(0); }).join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
+  pool_.reservePipeline(n_);
   t_.assign(n_ + 1, 0.0);
   offsets_.assign(n_ + 1, 0.0);
   for (int k = 0; k < n_; ++k)
@@ -234,6 +235,37 @@ bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd
   bool all = linearizeTerminal(x_[n_], ref);
   for (const auto& w : workers_)
     all = all && w->ok;
+  return all;
+}
+
+bool OcpSolver::linearizeWithBackward(const ocp::Reference& ref,
+                                      std::vector<Eigen::VectorXd>& x_next,
+                                      std::vector<Eigen::VectorXd>& defects, bool& pass_done,
+                                      double& expected) {
+  for (auto& w : workers_)
+    w->ok = true;
+  const bool terminal = linearizeTerminal(x_[n_], ref);
+  auto produce = [&](int worker, int k) {
+    Worker& w = *workers_[worker];
+    if (!linearizeOne(w, k, x_, u_, ref, &x_next[k])) w.ok = false;
+    defects[k] = x_next[k] - x_[k + 1];
+  };
+  bool passing = true;
+  riccati_.start(qf_);
+  auto consume = [&](int k) {
+    bool non_finite = false;
+    passing = riccati_.step(a_[k], b_[k], q_[k], &defects[k], mu_, l_[k], k_[k], non_finite);
+    return passing;
+  };
+  pass_done = pool_.pipeline(n_, produce, consume) == n_ && passing;
+  bool all = terminal;
+  for (const auto& w : workers_)
+    all = all && w->ok;
+  pass_done = pass_done && all;  // a failed model: the iteration ends, mu as it was
+  if (pass_done) {
+    expected = riccati_.expected();
+    mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+  }
   return all;
 }
 

@@ -18,6 +18,51 @@ RiccatiRecursion::RiccatiRecursion(int nx, int nu)
       qu_(Eigen::VectorXd::Zero(nu)),
       quu_llt_(nu) {}
 
+void RiccatiRecursion::start(const ocp::QuadraticApproximation& qf) {
+  s_ = qf.dxx;
+  sv_ = qf.dx;
+  expected_ = 0.0;
+}
+
+bool RiccatiRecursion::step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                            const ocp::QuadraticApproximation& q, const Eigen::VectorXd* defect,
+                            double mu, Eigen::VectorXd& l, Eigen::MatrixXd& k, bool& non_finite) {
+  non_finite = false;
+  if (defect) sv_.noalias() += s_ * *defect;  // s' = s + S c
+  sa_.noalias() = s_ * a;
+  sb_.noalias() = s_ * b;
+  qx_ = q.dx;
+  qx_.noalias() += a.transpose() * sv_;
+  qu_ = q.du;
+  qu_.noalias() += b.transpose() * sv_;
+  qxx_ = q.dxx;
+  qxx_.noalias() += a.transpose() * sa_;
+  quu_ = q.duu;
+  quu_.noalias() += b.transpose() * sb_;
+  qux_ = q.dux;
+  qux_.noalias() += b.transpose() * sa_;
+  quu_.diagonal().array() += mu;
+  quu_llt_.compute(quu_);
+  if (quu_llt_.info() != Eigen::Success) return false;
+  l = -qu_;
+  quu_llt_.solveInPlace(l);
+  k = -qux_;
+  quu_llt_.solveInPlace(k);
+  expected_ += l.dot(qu_);
+  sv_ = qx_;
+  sv_.noalias() += k.transpose() * qu_;
+  s_ = qxx_;
+  s_.noalias() += qux_.transpose() * k;
+  for (Eigen::Index j = 0; j < s_.cols(); ++j)  // symmetrized in place: no temporary
+    for (Eigen::Index i = j + 1; i < s_.rows(); ++i)
+      s_(i, j) = s_(j, i) = 0.5 * (s_(i, j) + s_(j, i));
+  if (!model::allFinite(sv_) || !model::allFinite(s_)) {
+    non_finite = true;
+    return false;
+  }
+  return true;
+}
+
 bool RiccatiRecursion::pass(const std::vector<Eigen::MatrixXd>& a,
                             const std::vector<Eigen::MatrixXd>& b,
                             const std::vector<ocp::QuadraticApproximation>& q,
@@ -25,45 +70,13 @@ bool RiccatiRecursion::pass(const std::vector<Eigen::MatrixXd>& a,
                             const std::vector<Eigen::VectorXd>* defects, double mu,
                             std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
                             double& expected, bool& non_finite) {
-  s_ = qf.dxx;
-  sv_ = qf.dx;
-  expected = 0.0;
+  start(qf);
   non_finite = false;
-  for (int i = static_cast<int>(a.size()) - 1; i >= 0; --i) {
-    if (defects) sv_.noalias() += s_ * (*defects)[i];  // s' = s + S c
-    sa_.noalias() = s_ * a[i];
-    sb_.noalias() = s_ * b[i];
-    qx_ = q[i].dx;
-    qx_.noalias() += a[i].transpose() * sv_;
-    qu_ = q[i].du;
-    qu_.noalias() += b[i].transpose() * sv_;
-    qxx_ = q[i].dxx;
-    qxx_.noalias() += a[i].transpose() * sa_;
-    quu_ = q[i].duu;
-    quu_.noalias() += b[i].transpose() * sb_;
-    qux_ = q[i].dux;
-    qux_.noalias() += b[i].transpose() * sa_;
-    quu_.diagonal().array() += mu;
-    quu_llt_.compute(quu_);
-    if (quu_llt_.info() != Eigen::Success) return false;
-    l[i] = -qu_;
-    quu_llt_.solveInPlace(l[i]);
-    k[i] = -qux_;
-    quu_llt_.solveInPlace(k[i]);
-    expected += l[i].dot(qu_);
-    sv_ = qx_;
-    sv_.noalias() += k[i].transpose() * qu_;
-    s_ = qxx_;
-    s_.noalias() += qux_.transpose() * k[i];
-    for (Eigen::Index j = 0; j < s_.cols(); ++j)  // symmetrized in place: no temporary
-      for (Eigen::Index i = j + 1; i < s_.rows(); ++i)
-        s_(i, j) = s_(j, i) = 0.5 * (s_(i, j) + s_(j, i));
-    if (!model::allFinite(sv_) || !model::allFinite(s_)) {
-      non_finite = true;
-      return false;
-    }
-  }
-  return true;
+  bool ok = true;
+  for (int i = static_cast<int>(a.size()) - 1; ok && i >= 0; --i)
+    ok = step(a[i], b[i], q[i], defects ? &(*defects)[i] : nullptr, mu, l[i], k[i], non_finite);
+  expected = expected_;
+  return ok;
 }
 
 RiccatiOutcome RiccatiRecursion::backward(

@@ -65,13 +65,14 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   for (int it = 0; it < iterations; ++it) {
     result.iterations = it + 1;
     // 1. Interval models, defects and cost at the current nodes (the substeps from the last
-    // iteration's stiffness, when adaptive).
+    // iteration's stiffness, when adaptive), and the first Riccati pass behind them.
     const auto start = std::chrono::steady_clock::now();
     if (settings_.adaptive_substeps && (it > 0 || start_kind == Start::kWarm)) adaptSubsteps(true);
-    const bool lin_ok = linearize(ref, &f_);
+    bool pass_done = false;  // the first Riccati pass, behind the interval models
+    double expected = 0.0;
+    const bool lin_ok = linearizeWithBackward(ref, f_, c_, pass_done, expected);
     double cost = qf_.value, sq = (x0 - x_[0]).squaredNorm();
     for (int k = 0; k < n_; ++k) {
-      c_[k] = f_[k] - x_[k + 1];
       cost += q_[k].value;
       sq += c_[k].squaredNorm();
     }
@@ -91,8 +92,8 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     const double accepted = step(
         result,
         [&] {
-          double expected = 0.0;
-          const RiccatiOutcome back = backward(&c_, expected);
+          const RiccatiOutcome back = pass_done ? RiccatiOutcome::kOk : backward(&c_, expected);
+          pass_done = false;  // a retry (after no descent, mu raised) passes again
           if (back != RiccatiOutcome::kOk) return back;
           dx_[0] = x0 - x_[0];
           RiccatiRecursion::forward(a_, b_, &c_, l_, k_, dx_, du_);

@@ -24,6 +24,11 @@ WorkerPool::~WorkerPool() {
     t.join();
 }
 
+void WorkerPool::reservePipeline(int n) {
+  if (n > static_cast<int>(ready_.size())) ready_ = std::vector<ReadyFlag>(n);
+  pipeline_round_ = 0;
+}
+
 void WorkerPool::split(int n, const double* weights) {
   bounds_[0] = 0;
   bounds_[threads_] = n;

@@ -1,11 +1,14 @@
 // WorkerPool: every item runs exactly once per run, on both the spinning and the sleeping path;
-// weighted chunks carry equal shares of the work; bad thread counts are refused.
+// weighted chunks carry equal shares of the work; the pipeline consumes every item once, in
+// descending order and only after it is produced, and stops consuming when told; bad thread
+// counts are refused.
 #include "aimpc/solver/worker_pool.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <numeric>
+#include <vector>
 
 namespace aimpc::solver {
 namespace {
@@ -72,6 +75,72 @@ TEST(WorkerPool, WeightedChunksCarryEqualShares) {
   countItems(pool, cz, 10, front.data());
   for (int i = 0; i < 10; ++i)
     EXPECT_EQ(cz.hits[i].load(), 1);
+}
+
+// The consumer reads what the producers wrote (a value per item, not just a flag): a consume
+// before its produce, or a lost release/acquire pairing, shows as a wrong value. Items cost
+// different amounts of work so that the workers interleave differently from run to run.
+TEST(WorkerPool, PipelineConsumesEachItemInDescendingOrderAfterItsProduction) {
+  for (const auto spin : {std::chrono::microseconds(0), std::chrono::microseconds(100000)}) {
+    for (int threads : {1, 2, 3}) {
+      WorkerPool pool(threads, spin);
+      const int n = 37;
+      std::vector<long> produced(n, -1);
+      std::vector<std::atomic<int>> times(n);
+      std::atomic<int> off_worker{0};
+      for (long run = 0; run < 200; ++run) {
+        std::vector<int> order;
+        order.reserve(n);
+        int wrong = 0;
+        auto produce = [&](int worker, int k) {
+          if (worker < 0 || worker >= threads) ++off_worker;
+          volatile double sink = 0.0;
+          for (int i = 0; i < 50 * ((k * 7 + run) % 5); ++i)
+            sink = sink + i;
+          produced[k] = run * 1000 + k;
+          ++times[k];
+        };
+        auto consume = [&](int k) {
+          if (produced[k] != run * 1000 + k) ++wrong;
+          order.push_back(k);
+          return true;
+        };
+        ASSERT_EQ(pool.pipeline(n, produce, consume), n);
+        ASSERT_EQ(static_cast<int>(order.size()), n);
+        for (int i = 0; i < n; ++i)
+          ASSERT_EQ(order[i], n - 1 - i) << threads << " threads, run " << run;
+        ASSERT_EQ(wrong, 0) << threads << " threads, run " << run;
+      }
+      for (int k = 0; k < n; ++k)
+        EXPECT_EQ(times[k].load(), 200) << "item " << k << ", " << threads << " threads";
+      EXPECT_EQ(off_worker.load(), 0);
+    }
+  }
+}
+
+TEST(WorkerPool, PipelineStopsConsumingWhenToldAndStillProducesEverything) {
+  for (int threads : {1, 2}) {
+    WorkerPool pool(threads);
+    const int n = 20;
+    std::vector<std::atomic<int>> times(n);
+    std::vector<int> order;
+    auto produce = [&](int, int k) { ++times[k]; };
+    auto consume = [&](int k) {
+      order.push_back(k);
+      return k != 12;  // stop after item 12
+    };
+    EXPECT_EQ(pool.pipeline(n, produce, consume), 8);  // 19 down to 12
+    EXPECT_EQ(order, (std::vector<int>{19, 18, 17, 16, 15, 14, 13, 12}));
+    for (int k = 0; k < n; ++k)
+      EXPECT_EQ(times[k].load(), 1) << "item " << k << ", " << threads << " threads";
+    // larger than the reserve: the flags grow
+    std::vector<std::atomic<int>> more(100);
+    auto produce_more = [&](int, int k) { ++more[k]; };
+    auto consume_all = [](int) { return true; };
+    EXPECT_EQ(pool.pipeline(100, produce_more, consume_all), 100);
+    for (int k = 0; k < 100; ++k)
+      EXPECT_EQ(more[k].load(), 1);
+  }
 }
 
 TEST(WorkerPool, RefusesThreadCountsOutsideOneTo64) {

@@ -75,8 +75,10 @@ struct SolverTimings {  // [us], summed over the iterations of one solve()
   // worker threads they overlap the rollout and this is the time after it; on one thread the
   // rollout is done with them, and counted here (rollout 0)
   double linearization = 0;
-  double backward_pass = 0;  // Riccati recursion (SQP: and the forward pass of the step)
-  double line_search = 0;    // trial rollouts (SLQ) or trial node evaluations (SQP)
+  // Riccati recursion (SQP: its first pass overlaps the interval models and is counted with
+  // them; here the forward pass of the step, and any later pass)
+  double backward_pass = 0;
+  double line_search = 0;  // trial rollouts (SLQ) or trial node evaluations (SQP)
 };
 
 struct SolverResult {
@@ -146,6 +148,16 @@ class OcpSolver {
                     const std::vector<Eigen::VectorXd>& u, const ocp::Reference& ref,
                     Eigen::VectorXd* x_next, const Eigen::VectorXd* x_mid = nullptr);
   bool linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Reference& ref);
+  // linearize() with x_next and the defects c_k = x_next_k - x_{k+1}, and behind it, on the
+  // calling thread, the Riccati pass with those defects at the current mu (WorkerPool::pipeline:
+  // the recursion needs interval N-1 first, so the intervals are modelled N-1 down to 0 and on
+  // two threads the pass runs while the other worker models the front; the same arithmetic as
+  // backward()'s first pass, bit for bit). pass_done: the pass completed (l_, k_, expected set,
+  // mu_ lowered as backward() lowers it after a success); false when a Q_uu was not positive
+  // definite or a value not finite: the caller's backward() then decides, from the same mu.
+  bool linearizeWithBackward(const ocp::Reference& ref, std::vector<Eigen::VectorXd>& x_next,
+                             std::vector<Eigen::VectorXd>& defects, bool& pass_done,
+                             double& expected);
   // The interval model linearizeOne() builds for interval k: settings_.linearization, or the
   // exact RK4 Jacobians under exact_models_ and on midpoint_rk4 intervals found stiff (at their
   // current substeps) by the last iteration.

@@ -41,6 +41,16 @@ class RiccatiRecursion {
                           const std::vector<Eigen::VectorXd>* defects, const Regularization& reg,
                           double& mu, std::vector<Eigen::VectorXd>& l,
                           std::vector<Eigen::MatrixXd>& k, double& expected);
+  // One pass at a fixed mu, step by step (what backward() repeats under its schedule), for a
+  // caller that has the interval models one at a time, N-1 first: start(qf), then
+  // step(k, ...) for k = N-1 down to 0. step() returns false when Q_uu + mu I is not positive
+  // definite (non_finite: when S or s is not finite); expected() sums l_k^T Qu_k of the steps.
+  // mu is not changed: after a successful pass backward()'s mu / factor is the caller's.
+  void start(const ocp::QuadraticApproximation& qf);
+  bool step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+            const ocp::QuadraticApproximation& q, const Eigen::VectorXd* defect, double mu,
+            Eigen::VectorXd& l, Eigen::MatrixXd& k, bool& non_finite);
+  double expected() const { return expected_; }
   // dx (N + 1, dx[0] given) and du (N) of the step; defects as in backward().
   static void forward(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
                       const std::vector<Eigen::VectorXd>* defects,
@@ -55,6 +65,7 @@ class RiccatiRecursion {
             double& expected, bool& non_finite);
   Eigen::MatrixXd s_, sa_, sb_, qxx_, quu_, qux_;
   Eigen::VectorXd sv_, qx_, qu_;
+  double expected_ = 0.0;
   Eigen::LLT<Eigen::MatrixXd> quu_llt_;
 };
 

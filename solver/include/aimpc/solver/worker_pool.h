@@ -7,6 +7,14 @@
 // update follow each other within microseconds; a wake-up through the kernel costs tens of
 // them), then sleeps on a condition variable until the next run; the caller spins the same
 // way for the workers to finish. No allocation per run; `task` must not throw. threads <= 64.
+//
+// pipeline(n, produce, consume): a data-parallel loop with a sequential consumer behind it (the
+// SQP's interval models with the Riccati recursion, which needs interval N-1 first, then N-2,
+// ...). Every worker takes the next untaken item, n-1 down to 0, one at a time, and calls
+// produce(worker, k); worker 0 (the caller) also calls consume(k) in that descending order, each
+// as soon as item k is produced, and produces while the next item to consume is not ready. A
+// consume() that returns false stops the consuming (the rest is still produced). Returns the
+// number of items consumed. On one thread: produce(n-1), consume(n-1), produce(n-2), ...
 #pragma once
 
 #include <atomic>
@@ -44,12 +52,23 @@ class WorkerPool {
         n, [](void* c, int w, int b, int e) { (*static_cast<F*>(c))(w, b, e); }, &fn, weights);
   }
 
+  template <class Produce, class Consume>
+  int pipeline(int n, Produce& produce, Consume& consume);
+  // Items ready flags for pipeline() up to n items (allocates; pipeline() grows them itself when
+  // n exceeds the reserve).
+  void reservePipeline(int n);
+
   // The chunk boundaries of the last run (threads + 1 values), for tests.
   const int* bounds() const {
     return bounds_;
   }
 
  private:
+  // A pipeline item's flag: the pipeline round that produced it, on a cache line of its own
+  // (written by the producer, polled by worker 0).
+  struct alignas(64) ReadyFlag {
+    std::atomic<long> round{0};
+  };
   void workerLoop(int worker);
   void split(int n, const double* weights);
   int threads_;
@@ -63,6 +82,52 @@ class WorkerPool {
   Task task_ = nullptr;
   void* context_ = nullptr;
   int bounds_[kMaxThreads + 1] = {};
+  std::vector<ReadyFlag> ready_;
+  long pipeline_round_ = 0;
+  alignas(64) std::atomic<int> next_item_{0};
 };
+
+template <class Produce, class Consume>
+int WorkerPool::pipeline(int n, Produce& produce, Consume& consume) {
+  if (n <= 0) return 0;
+  if (static_cast<int>(ready_.size()) < n) reservePipeline(n);
+  const long round = ++pipeline_round_;
+  next_item_.store(n - 1, std::memory_order_relaxed);
+  int consumed = 0;
+  auto take = [&](int worker) {
+    const int k = next_item_.fetch_sub(1, std::memory_order_relaxed);
+    if (k < 0) return false;
+    produce(worker, k);
+    ready_[k].round.store(round, std::memory_order_release);
+    return true;
+  };
+  auto body = [&](int worker, int, int) {
+    if (worker > 0) {
+      while (take(worker)) {
+      }
+      return;
+    }
+    int next = n - 1;
+    bool consuming = true, left = true;
+    while (consuming && next >= 0) {
+      if (ready_[next].round.load(std::memory_order_acquire) == round) {
+        consuming = consume(next);
+        ++consumed;
+        --next;
+      } else if (left) {
+        left = take(0);
+      } else {
+        relax();
+      }
+    }
+    while (left)
+      left = take(0);
+  };
+  // one chunk per worker: each takes its items itself
+  run(
+      threads_, [](void* c, int w, int b, int e) { (*static_cast<decltype(body)*>(c))(w, b, e); },
+      &body);
+  return consumed;
+}
 
 }  // namespace aimpc::solver
