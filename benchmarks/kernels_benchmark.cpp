@@ -96,6 +96,27 @@ BENCHMARK(intervalModel)
                     static_cast<int>(solver::Linearization::kMidpointRk4)},
                    {1, 2}});
 
+// The RK4 Jacobians of one 0.02 s substep's linear system with the stiffness bound of the
+// midpoint model (its part besides the dynamics derivative): range(1) = 0 stops the bound at
+// A^2, 1 goes on to A^8.
+void midpointSubstepJacobians(benchmark::State& state) {
+  Ballbot& b = ballbot(state);
+  const ocp::RobotDynamics f(b.robot);
+  auto data = f.createData();
+  solver::IntervalWorkspace w(f.nx(), f.nu());
+  Eigen::VectorXd xdot(f.nx());
+  Eigen::MatrixXd a(f.nx(), f.nx()), bm(f.nx(), f.nu()), ad(f.nx(), f.nx()), bd(f.nx(), f.nu());
+  f.linearize(*data, 0.0, b.x, b.u, xdot, a, bm);
+  const double enough = state.range(1) == 0 ? 1e300 : 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver::rk4JacobiansOfLinearWithBound(a, bm, 0.02, w, enough, ad, bd));
+    benchmark::DoNotOptimize(ad.data());
+  }
+}
+BENCHMARK(midpointSubstepJacobians)
+    ->ArgNames({"robot", "bound_to_a8"})
+    ->ArgsProduct({{0, 1}, {0, 1}});
+
 void runningQuadratic(benchmark::State& state) {
   Ballbot& b = ballbot(state);
   const auto problem = ocp::makeRobotProblem(b.robot, ocp::defaultRobotProblemSettings(b.robot));

@@ -6,7 +6,7 @@
 #include "aimpc/model/actuation.h"
 #include "aimpc/model/all_finite.h"
 #include "aimpc/model/frame_kinematics.h"
-#include "dense_cholesky.h"
+#include "aimpc/model/dense_cholesky.h"
 #include "passes.h"
 
 namespace aimpc::model {
@@ -64,7 +64,7 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
   const Eigen::Vector3d pdot = data.env_jacobian * v;
   data.env_guide_force = across(e, e.guide_mass * bias_acceleration + e.guide_damping * pdot +
                                        e.guide_stiffness * (pose.translation - e.guide_anchor));
-  if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
+  if (!choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
@@ -72,7 +72,7 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
   data.qdd = data.actuation_force + data.external_force - data.bias;
   data.qdd.noalias() -= data.env_jacobian.transpose() * (e.virtual_force + data.env_guide_force);
   data.qdd -= lambda0 * data.env_j;
-  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
+  choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
   data.env_lambda = lambda0 + e.mass * data.env_j.dot(data.qdd);
   if (e.guide_mass > 0.0) {
     const Eigen::Vector3d jqdd = data.env_jacobian * data.qdd;
@@ -171,7 +171,7 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
     data.rhs.middleCols(nv, nv).noalias() -= data.env_jacobian.transpose() * data.env_guide_dv;
   }
   data.rhs.rightCols(nu) = data.actuation;
-  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
+  choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
   return allFinite(data.rhs);
 }
 

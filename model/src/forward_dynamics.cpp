@@ -4,7 +4,7 @@
 
 #include "aimpc/model/actuation.h"
 #include "articulated_body.h"
-#include "dense_cholesky.h"
+#include "aimpc/model/dense_cholesky.h"
 #include "passes.h"
 
 namespace aimpc::model {
@@ -36,7 +36,7 @@ bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstV
   // for the derivative pairs (the ABA pass leaves the kinematics and velocities as they were)
   detail::compositePass(model, data, true);
   detail::massMatrixFromComposite(model, data);
-  if (!detail::choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
+  if (!choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
@@ -47,7 +47,7 @@ bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstV
   data.rhs.leftCols(nv) = data.dactuation_dq - data.dtau_dq;
   data.rhs.middleCols(nv, nv) = -data.dtau_dv;
   data.rhs.rightCols(nu) = data.actuation;
-  detail::choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
+  choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
   return true;
 }
 

@@ -3,20 +3,25 @@
 #include <algorithm>
 
 #include "aimpc/model/all_finite.h"
+#include "aimpc/model/dense_cholesky.h"
 
 namespace aimpc::solver {
 
 RiccatiRecursion::RiccatiRecursion(int nx, int nu)
-    : s_(Eigen::MatrixXd::Zero(nx, nx)),
-      sa_(Eigen::MatrixXd::Zero(nx, nx)),
-      sb_(Eigen::MatrixXd::Zero(nx, nu)),
-      qxx_(Eigen::MatrixXd::Zero(nx, nx)),
+    : nx_(nx),
+      nu_(nu),
+      s_(Eigen::MatrixXd::Zero(nx, nx)),
+      ab_(Eigen::MatrixXd::Zero(nx, nx + nu)),
+      sab_(Eigen::MatrixXd::Zero(nx, nx + nu)),
+      h_(Eigen::MatrixXd::Zero(nx + nu, nx + nu)),
       quu_(Eigen::MatrixXd::Zero(nu, nu)),
       qux_(Eigen::MatrixXd::Zero(nu, nx)),
+      quu_factor_(Eigen::MatrixXd::Zero(nu, nu)),
       sv_(Eigen::VectorXd::Zero(nx)),
-      qx_(Eigen::VectorXd::Zero(nx)),
+      g_(Eigen::VectorXd::Zero(nx + nu)),
       qu_(Eigen::VectorXd::Zero(nu)),
-      quu_llt_(nu) {}
+      quu_inv_diag_(Eigen::VectorXd::Zero(nu)),
+      lk_(nu, nx + 1) {}
 
 void RiccatiRecursion::start(const ocp::QuadraticApproximation& qf) {
   s_ = qf.dxx;
@@ -29,29 +34,28 @@ bool RiccatiRecursion::step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                             double mu, Eigen::VectorXd& l, Eigen::MatrixXd& k, bool& non_finite) {
   non_finite = false;
   if (defect) sv_.noalias() += s_ * *defect;  // s' = s + S c
-  sa_.noalias() = s_ * a;
-  sb_.noalias() = s_ * b;
-  qx_ = q.dx;
-  qx_.noalias() += a.transpose() * sv_;
-  qu_ = q.du;
-  qu_.noalias() += b.transpose() * sv_;
-  qxx_ = q.dxx;
-  qxx_.noalias() += a.transpose() * sa_;
-  quu_ = q.duu;
-  quu_.noalias() += b.transpose() * sb_;
-  qux_ = q.dux;
-  qux_.noalias() += b.transpose() * sa_;
+  ab_.leftCols(nx_) = a;
+  ab_.rightCols(nu_) = b;
+  sab_.noalias() = s_ * ab_;
+  h_.noalias() = ab_.transpose() * sab_;  // [A^T S A, A^T S B; B^T S A, B^T S B]
+  g_.noalias() = ab_.transpose() * sv_;   // [A^T s'; B^T s']
+  qu_ = q.du + g_.tail(nu_);
+  qux_ = q.dux + h_.bottomLeftCorner(nu_, nx_);
+  quu_ = q.duu + h_.bottomRightCorner(nu_, nu_);
   quu_.diagonal().array() += mu;
-  quu_llt_.compute(quu_);
-  if (quu_llt_.info() != Eigen::Success) return false;
-  l = -qu_;
-  quu_llt_.solveInPlace(l);
-  k = -qux_;
-  quu_llt_.solveInPlace(k);
+  if (!model::choleskyFactor(quu_, quu_factor_, quu_inv_diag_)) {
+    non_finite = !model::allFinite(quu_);  // NaN is no reason to raise mu
+    return false;
+  }
+  lk_.col(0) = -qu_;
+  lk_.rightCols(nx_) = -qux_;
+  model::choleskySolveInPlace(quu_factor_, quu_inv_diag_, lk_);  // [l K] = -Quu^-1 [Qu Qux]
+  l = lk_.col(0);
+  k = lk_.rightCols(nx_);
   expected_ += l.dot(qu_);
-  sv_ = qx_;
+  sv_ = q.dx + g_.head(nx_);
   sv_.noalias() += k.transpose() * qu_;
-  s_ = qxx_;
+  s_ = q.dxx + h_.topLeftCorner(nx_, nx_);
   s_.noalias() += qux_.transpose() * k;
   for (Eigen::Index j = 0; j < s_.cols(); ++j)  // symmetrized in place: no temporary
     for (Eigen::Index i = j + 1; i < s_.rows(); ++i)

@@ -1,11 +1,13 @@
 // The Riccati recursion of riccati.h against the dense KKT solution of the same LQ problem with
 // defects (multiple shooting), on the shipped problem sizes (16 x 6, 10 x 3, 8 x 4) and a small
-// one (5 x 2); the Levenberg-Marquardt schedule on an indefinite Q_uu.
+// one (5 x 2); the Levenberg-Marquardt schedule on an indefinite Q_uu; a non-finite Q_uu; the
+// step-by-step pass the SQP runs behind its interval models.
 #include "aimpc/solver/riccati.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
 
 #include "equality_qp.h"
@@ -150,6 +152,44 @@ TEST(Riccati, RaisesTheRegularizationUntilQuuIsPositiveDefinite) {
   EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1.0, 10.0}, mu, l,
                              k, expected),
             RiccatiOutcome::kRegularizationLimit);
+}
+
+// A NaN in Q_uu (a cost that went non-finite) is not an indefinite Q_uu: the pass stops at once
+// as non-finite, mu unchanged, instead of raising mu up to its maximum.
+TEST(Riccati, NonFiniteQuuIsNonFiniteNotARegularizationFailure) {
+  LqProblem p = randomProblem(10, 3, 4, 5u);
+  p.q[1].duu(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  RiccatiRecursion riccati(10, 3);
+  std::vector<Eigen::VectorXd> l(4, Eigen::VectorXd::Zero(3));
+  std::vector<Eigen::MatrixXd> k(4, Eigen::MatrixXd::Zero(3, 10));
+  double mu = 1e-6, expected = 0.0;
+  EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, l,
+                             k, expected),
+            RiccatiOutcome::kNonFinite);
+  EXPECT_EQ(mu, 1e-6);
+}
+
+// start() and step() are the pass backward() makes: the same gains, bit for bit.
+TEST(Riccati, StepByStepIsTheBackwardPass) {
+  const LqProblem p = randomProblem(16, 6, 5, 7u);
+  RiccatiRecursion whole(16, 6), steps(16, 6);
+  std::vector<Eigen::VectorXd> l(5, Eigen::VectorXd::Zero(6)), ls = l;
+  std::vector<Eigen::MatrixXd> k(5, Eigen::MatrixXd::Zero(6, 16)), ks = k;
+  double mu = 1e-6, expected = 0.0;
+  ASSERT_EQ(whole.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{1e-8, 1e8, 10.0}, mu, l, k,
+                           expected),
+            RiccatiOutcome::kOk);
+  steps.start(p.qf);
+  for (int i = 4; i >= 0; --i) {
+    bool non_finite = true;
+    ASSERT_TRUE(steps.step(p.a[i], p.b[i], p.q[i], &p.c[i], 1e-6, ls[i], ks[i], non_finite));
+    EXPECT_FALSE(non_finite);
+  }
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_EQ(ls[i], l[i]) << i;
+    EXPECT_EQ(ks[i], k[i]) << i;
+  }
+  EXPECT_EQ(steps.expected(), expected);
 }
 
 }  // namespace

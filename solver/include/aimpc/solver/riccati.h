@@ -14,10 +14,12 @@
 //   du_k = l_k + K_k dx_k,  dx_{k+1} = A_k dx_k + B_k du_k + c_k.
 // Levenberg-Marquardt: when Quu + mu I is not positive definite at some k, mu grows by `factor`
 // (at least to 1e-9) and the pass restarts, up to mu_max; after a pass mu shrinks by `factor`
-// (not below mu_min). Dimensions: A nx x nx, B nx x nu, K nu x nx. No allocation.
+// (not below mu_min). Dimensions: A nx x nx, B nx x nu, K nu x nx. No allocation. The products
+// are taken with [A B] as one matrix (H = [A B]^T S [A B] gives Qxx, Qux and Quu at once, two
+// products where there were five) and Q_uu is factored by model/dense_cholesky.h.
 #pragma once
 
-#include <Eigen/Cholesky>
+#include <Eigen/Core>
 #include <vector>
 
 #include "aimpc/ocp/cost.h"
@@ -63,10 +65,12 @@ class RiccatiRecursion {
             const ocp::QuadraticApproximation& qf, const std::vector<Eigen::VectorXd>* defects,
             double mu, std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
             double& expected, bool& non_finite);
-  Eigen::MatrixXd s_, sa_, sb_, qxx_, quu_, qux_;
-  Eigen::VectorXd sv_, qx_, qu_;
+  int nx_, nu_;
+  Eigen::MatrixXd s_, ab_, sab_, h_, quu_, qux_, quu_factor_;
+  Eigen::VectorXd sv_, g_, qu_, quu_inv_diag_;
+  // [Qu Qux] in, [l K] out of the solve with Q_uu (rows: inputs)
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> lk_;
   double expected_ = 0.0;
-  Eigen::LLT<Eigen::MatrixXd> quu_llt_;
 };
 
 }  // namespace aimpc::solver

@@ -1,12 +1,13 @@
 // Small dense Cholesky factorization M = L L^T and in-place solves, written as plain loops:
 // for the 5-30 dof matrices of this library they beat Eigen's dynamic-size blocked LLT, whose
-// per-call overhead dominated the linearization (measured with `aimpc bench dynamics`).
+// per-call overhead dominated the linearization (measured with `aimpc bench dynamics`) and the
+// Riccati recursion (solver/riccati.h).
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
 
-namespace aimpc::model::detail {
+namespace aimpc::model {
 
 // Lower factor into l (upper part untouched) and 1 / L(i, i) into inv_diag. Returns false
 // unless M is positive definite.
@@ -88,4 +89,4 @@ inline void choleskySolveInPlace(const Eigen::MatrixXd& l, const Eigen::VectorXd
   }
 }
 
-}  // namespace aimpc::model::detail
+}  // namespace aimpc::model
