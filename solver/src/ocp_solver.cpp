@@ -250,21 +250,14 @@ bool OcpSolver::linearizeWithBackward(const ocp::Reference& ref,
     if (!linearizeOne(w, k, x_, u_, ref, &x_next[k])) w.ok = false;
     defects[k] = x_next[k] - x_[k + 1];
   };
-  bool passing = true;
-  riccati_.start(qf_);
-  auto consume = [&](int k) {
-    bool non_finite = false;
-    passing = riccati_.step(a_[k], b_[k], q_[k], &defects[k], mu_, l_[k], k_[k], non_finite);
-    return passing;
-  };
-  pass_done = pool_.pipeline(n_, produce, consume) == n_ && passing;
+  pass_done = backwardBehind(produce, &defects);
   bool all = terminal;
   for (const auto& w : workers_)
     all = all && w->ok;
   pass_done = pass_done && all;  // a failed model: the iteration ends, mu as it was
   if (pass_done) {
     expected = riccati_.expected();
-    mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+    acceptPipelinedPass();
   }
   return all;
 }

@@ -1,5 +1,6 @@
 #include "aimpc/solver/slq_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -51,8 +52,10 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
 }
 
 double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref,
-                                      bool& linearized, SolverTimings& timings) {
+                                      bool& linearized, SolverTimings& timings, bool& pass_done,
+                                      double& expected) {
   const auto start = std::chrono::steady_clock::now();
+  pass_done = false;
   if (pool_.threads() == 1) {
     // the interval models come with the end state (the same as the rollout's: a Dynamics'
     // linearize() gives flow()'s xdot): one pass
@@ -62,14 +65,19 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
     timings.linearization += microsecondsSince(start);
     return cost;
   }
+  // 1. The calling thread rolls out; the workers model the intervals in order behind it, until
+  // it is done: the intervals before `front` are then theirs.
   std::atomic<int> ready{0}, next{0};
+  int front = 0;
   double cost = kNaN, rollout_us = 0.0;
   for (auto& w : workers_)
     w->ok = true;
-  auto body = [&](int worker, int, int) {
+  auto behind = [&](int worker, int, int) {
     if (worker == 0) {
       cost = rollout(x0, ref, 0.0, &ready);
       rollout_us = microsecondsSince(start);
+      front = std::min(next.exchange(2 * n_, std::memory_order_relaxed), n_);
+      return;
     }
     Worker& w = *workers_[worker];
     for (int k = next.fetch_add(1, std::memory_order_relaxed); k < n_;
@@ -79,10 +87,26 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
       if (!linearizeOne(w, k, xt_, ut_, ref, nullptr, x_mid_[k].data())) w.ok = false;
     }
   };
-  pool_.parallelFor(pool_.threads(), body);
-  linearized = std::isfinite(cost) && linearizeTerminal(xt_[n_], ref);
-  for (const auto& w : workers_)
-    linearized = linearized && w->ok;
+  pool_.parallelFor(pool_.threads(), behind);
+  linearized = false;
+  if (std::isfinite(cost) && linearizeTerminal(xt_[n_], ref)) {
+    // 2. The rest, N-1 down to front, by all threads, with the first Riccati pass behind them on
+    // the calling thread (it needs interval N-1 first: the rollout's last).
+    auto rest = [&](int worker, int k) {
+      if (k >= front &&
+          !linearizeOne(*workers_[worker], k, xt_, ut_, ref, nullptr, x_mid_[k].data()))
+        workers_[worker]->ok = false;
+    };
+    pass_done = backwardBehind(rest, nullptr);
+    linearized = true;
+    for (const auto& w : workers_)
+      linearized = linearized && w->ok;
+    pass_done = pass_done && linearized;
+    if (pass_done) {
+      expected = riccati_.expected();
+      acceptPipelinedPass();
+    }
+  }
   timings.rollout += rollout_us;
   timings.linearization += microsecondsSince(start) - rollout_us;
   return cost;
@@ -109,8 +133,9 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   if (settings_.adaptive_substeps && start_kind == Start::kWarm) adaptSubsteps(true);
   // 1.-2. Rollout of the current policy from the measured state, and the interval models around
   // it (as its nodes come out, when there are worker threads).
-  bool linearized = false;
-  double cost = rolloutAndLinearize(x0, ref, linearized, result.timings);
+  bool linearized = false, pass_done = false;  // pass_done: the first Riccati pass came with it
+  double expected = 0.0;
+  double cost = rolloutAndLinearize(x0, ref, linearized, result.timings, pass_done, expected);
   if (!std::isfinite(cost) && start_kind == Start::kWarm &&
       settings_.linearization != Linearization::kExactRk4) {
     // The gains from the one-linearization interval models did not hold the rollout (it
@@ -119,7 +144,7 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     result.exact_model_retry = true;
     double unused = 0.0;
     if (linearize(ref, nullptr) && backward(nullptr, unused) == RiccatiOutcome::kOk)
-      cost = rolloutAndLinearize(x0, ref, linearized, result.timings);
+      cost = rolloutAndLinearize(x0, ref, linearized, result.timings, pass_done, expected);
     exact_models_ = false;
   }
   if (!std::isfinite(cost)) {
@@ -143,9 +168,14 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     }
     // 3.-4. Backward pass and line search; when no step of the Newton direction descends,
     // raise the Levenberg-Marquardt regularization (shorter, more gradient-like steps) and retry.
-    double expected = 0.0, new_cost = cost;
+    double new_cost = cost;
     const double accepted = step(
-        result, [&] { return backward(nullptr, expected); },
+        result,
+        [&] {
+          const RiccatiOutcome back = pass_done ? RiccatiOutcome::kOk : backward(nullptr, expected);
+          pass_done = false;  // a retry (after no descent, mu raised) passes again
+          return back;
+        },
         [&] {
           for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
                alpha *= settings_.step_factor) {

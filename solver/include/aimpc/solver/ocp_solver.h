@@ -75,8 +75,9 @@ struct SolverTimings {  // [us], summed over the iterations of one solve()
   // worker threads they overlap the rollout and this is the time after it; on one thread the
   // rollout is done with them, and counted here (rollout 0)
   double linearization = 0;
-  // Riccati recursion (SQP: its first pass overlaps the interval models and is counted with
-  // them; here the forward pass of the step, and any later pass)
+  // Riccati recursion. Its first pass overlaps the interval models and is counted with them for
+  // the SQP, and for the SLQ on worker threads; then this is the rest (the SQP's forward pass of
+  // the step, any later pass)
   double backward_pass = 0;
   double line_search = 0;  // trial rollouts (SLQ) or trial node evaluations (SQP)
 };
@@ -158,6 +159,17 @@ class OcpSolver {
   bool linearizeWithBackward(const ocp::Reference& ref, std::vector<Eigen::VectorXd>& x_next,
                              std::vector<Eigen::VectorXd>& defects, bool& pass_done,
                              double& expected);
+  // The pipelined pass both solvers use: produce(worker, k) models interval k (a_[k], b_[k],
+  // q_[k] and, with defects, its defect), N-1 down to 0 across the workers, while the calling
+  // thread steps the Riccati recursion from qf_ (which must be ready) at mu_ as each is done
+  // (WorkerPool::pipeline). True when the pass went through every interval.
+  template <class Produce>
+  bool backwardBehind(Produce& produce, const std::vector<Eigen::VectorXd>* defects);
+  // After a pipelined pass that went through on models that were all finite: mu_ lowered as
+  // backward() lowers it after a success.
+  void acceptPipelinedPass() {
+    mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+  }
   // The interval model linearizeOne() builds for interval k: settings_.linearization, or the
   // exact RK4 Jacobians under exact_models_ and on midpoint_rk4 intervals found stiff (at their
   // current substeps) by the last iteration.
@@ -211,6 +223,19 @@ class OcpSolver {
   Eigen::VectorXd hold_du_;
   bool hold_after_reset_ = false;  // the next cold guess adds the hold input
 };
+
+template <class Produce>
+bool OcpSolver::backwardBehind(Produce& produce, const std::vector<Eigen::VectorXd>* defects) {
+  bool passing = true;
+  riccati_.start(qf_);
+  auto consume = [&](int k) {
+    bool non_finite = false;
+    passing = riccati_.step(a_[k], b_[k], q_[k], defects ? &(*defects)[k] : nullptr, mu_, l_[k],
+                            k_[k], non_finite);
+    return passing;
+  };
+  return pool_.pipeline(n_, produce, consume) == n_ && passing;
+}
 
 template <class Riccati, class Search>
 double OcpSolver::step(SolverResult& result, Riccati&& riccati, Search&& search) {
