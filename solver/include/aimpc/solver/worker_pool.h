@@ -14,7 +14,8 @@
 // produce(worker, k); worker 0 (the caller) also calls consume(k) in that descending order, each
 // as soon as item k is produced, and produces while the next item to consume is not ready. A
 // consume() that returns false stops the consuming (the rest is still produced). Returns the
-// number of items consumed. On one thread: produce(n-1), consume(n-1), produce(n-2), ...
+// number of consume() calls. On one thread all are produced, then consumed (interleaved, the
+// two working sets evicted each other from L1: the one-thread SQP was 2 % slower).
 #pragma once
 
 #include <atomic>
@@ -91,6 +92,16 @@ template <class Produce, class Consume>
 int WorkerPool::pipeline(int n, Produce& produce, Consume& consume) {
   if (n <= 0) return 0;
   if (static_cast<int>(ready_.size()) < n) reservePipeline(n);
+  if (threads_ == 1) {
+    for (int k = n - 1; k >= 0; --k)
+      produce(0, k);
+    int consumed = 0;
+    for (int k = n - 1; k >= 0; --k) {
+      ++consumed;
+      if (!consume(k)) break;
+    }
+    return consumed;
+  }
   const long round = ++pipeline_round_;
   next_item_.store(n - 1, std::memory_order_relaxed);
   int consumed = 0;
