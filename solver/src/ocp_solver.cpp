@@ -254,11 +254,8 @@ bool OcpSolver::linearizeWithBackward(const ocp::Reference& ref,
   bool all = terminal;
   for (const auto& w : workers_)
     all = all && w->ok;
-  pass_done = pass_done && all;  // a failed model: the iteration ends, mu as it was
-  if (pass_done) {
-    expected = riccati_.expected();
-    acceptPipelinedPass();
-  }
+  pass_done = pass_done && all;  // a failed model: the iteration ends
+  if (pass_done) expected = riccati_.expected();
   return all;
 }
 

@@ -102,10 +102,7 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
     for (const auto& w : workers_)
       linearized = linearized && w->ok;
     pass_done = pass_done && linearized;
-    if (pass_done) {
-      expected = riccati_.expected();
-      acceptPipelinedPass();
-    }
+    if (pass_done) expected = riccati_.expected();
   }
   timings.rollout += rollout_us;
   timings.linearization += microsecondsSince(start) - rollout_us;
@@ -172,8 +169,8 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     const double accepted = step(
         result,
         [&] {
-          const RiccatiOutcome back = pass_done ? RiccatiOutcome::kOk : backward(nullptr, expected);
-          pass_done = false;  // a retry (after no descent, mu raised) passes again
+          const RiccatiOutcome back =
+              usePipelinedPass(pass_done) ? RiccatiOutcome::kOk : backward(nullptr, expected);
           return back;
         },
         [&] {

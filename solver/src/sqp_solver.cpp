@@ -92,8 +92,8 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     const double accepted = step(
         result,
         [&] {
-          const RiccatiOutcome back = pass_done ? RiccatiOutcome::kOk : backward(&c_, expected);
-          pass_done = false;  // a retry (after no descent, mu raised) passes again
+          const RiccatiOutcome back =
+              usePipelinedPass(pass_done) ? RiccatiOutcome::kOk : backward(&c_, expected);
           if (back != RiccatiOutcome::kOk) return back;
           dx_[0] = x0 - x_[0];
           RiccatiRecursion::forward(a_, b_, &c_, l_, k_, dx_, du_);

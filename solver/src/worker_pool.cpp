@@ -25,7 +25,8 @@ WorkerPool::~WorkerPool() {
 }
 
 void WorkerPool::reservePipeline(int n) {
-  if (n > static_cast<int>(ready_.size())) ready_ = std::vector<ReadyFlag>(n);
+  if (n <= static_cast<int>(ready_.size())) return;
+  ready_ = std::vector<ReadyFlag>(n);  // every flag at round 0: none is ready
   pipeline_round_ = 0;
 }
 

@@ -140,6 +140,22 @@ TEST(WorkerPool, PipelineStopsConsumingWhenToldAndStillProducesEverything) {
     EXPECT_EQ(pool.pipeline(100, produce_more, consume_all), 100);
     for (int k = 0; k < 100; ++k)
       EXPECT_EQ(more[k].load(), 1);
+    // a smaller reserve keeps the flags and their rounds: no item of an earlier round looks
+    // ready (each is consumed after this round's produce)
+    pool.reservePipeline(50);
+    int early = 0;
+    auto slow_produce = [&](int, int k) {
+      volatile double sink = 0.0;
+      for (int i = 0; i < 2000; ++i)
+        sink = sink + i;
+      ++more[k];
+    };
+    auto check = [&](int k) {
+      if (more[k].load() != 2) ++early;
+      return true;
+    };
+    EXPECT_EQ(pool.pipeline(100, slow_produce, check), 100);
+    EXPECT_EQ(early, 0) << threads << " threads";
   }
 }
 

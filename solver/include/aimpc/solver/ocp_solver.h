@@ -153,8 +153,8 @@ class OcpSolver {
   // calling thread, the Riccati pass with those defects at the current mu (WorkerPool::pipeline:
   // the recursion needs interval N-1 first, so the intervals are modelled N-1 down to 0 and on
   // two threads the pass runs while the other worker models the front; the same arithmetic as
-  // backward()'s first pass, bit for bit). pass_done: the pass completed (l_, k_, expected set,
-  // mu_ lowered as backward() lowers it after a success); false when a Q_uu was not positive
+  // backward()'s first pass, bit for bit). pass_done: the pass completed (l_, k_, expected set;
+  // mu_ is lowered when it is taken, usePipelinedPass); false when a Q_uu was not positive
   // definite or a value not finite: the caller's backward() then decides, from the same mu.
   bool linearizeWithBackward(const ocp::Reference& ref, std::vector<Eigen::VectorXd>& x_next,
                              std::vector<Eigen::VectorXd>& defects, bool& pass_done,
@@ -165,10 +165,15 @@ class OcpSolver {
   // (WorkerPool::pipeline). True when the pass went through every interval.
   template <class Produce>
   bool backwardBehind(Produce& produce, const std::vector<Eigen::VectorXd>* defects);
-  // After a pipelined pass that went through on models that were all finite: mu_ lowered as
-  // backward() lowers it after a success.
-  void acceptPipelinedPass() {
-    mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+  // In an iteration's first Riccati call: when the pipelined pass went through (pass_done),
+  // takes it in place of backward(), with mu_ lowered as backward() lowers it after a success,
+  // and returns true; pass_done is cleared either way (a retry after no descent, with mu
+  // raised, passes again).
+  bool usePipelinedPass(bool& pass_done) {
+    const bool use = pass_done;
+    pass_done = false;
+    if (use) mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+    return use;
   }
   // The interval model linearizeOne() builds for interval k: settings_.linearization, or the
   // exact RK4 Jacobians under exact_models_ and on midpoint_rk4 intervals found stiff (at their
