@@ -99,7 +99,9 @@ OcpSolver::OcpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
   x_.assign(n_ + 1, Eigen::VectorXd::Zero(nx_));
   u_.assign(n_, Eigen::VectorXd::Zero(nu_));
   l_ = u_;
+  l_pass_ = u_;
   k_.assign(n_, Eigen::MatrixXd::Zero(nu_, nx_));
+  k_pass_ = k_;
   a_.assign(n_, Eigen::MatrixXd::Zero(nx_, nx_));
   b_.assign(n_, Eigen::MatrixXd::Zero(nx_, nu_));
   q_.assign(n_, ocp::QuadraticApproximation(nx_, nu_));

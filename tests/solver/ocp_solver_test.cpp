@@ -284,6 +284,33 @@ TEST_P(OcpSolverContract, DynamicsFailingHalfwayFailWithWorkerThreads) {
   }
 }
 
+// Interval models that fail while the rollout stays finite (a NaN in df/dx on the front third)
+// fail the solve and leave the gains as they were, on one thread and two: the Riccati pass that
+// runs behind the interval models (both solvers on worker threads, the SQP on one too) keeps
+// its gains to itself until they are taken.
+TEST_P(OcpSolverContract, FailedIntervalModelsLeaveTheGainsUntouched) {
+  for (int threads : {1, 2}) {
+    auto dyn = std::make_shared<PendulumDynamics>();
+    const auto p = pendulumProblem(dyn);
+    ocp::Reference ref(2, 1);
+    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+    SolverSettings settings;
+    settings.threads = threads;
+    const auto solver = make(p, TimeGrid::uniform(30, 1.5), settings);
+    ASSERT_TRUE(succeeded(solver->solve(0.0, Eigen::Vector2d(0.2, 0), ref, 2).status));
+    const std::vector<Eigen::MatrixXd> gains = solver->gains();
+    const double mu = solver->regularization();
+    dyn->nan_jacobian_before_time = 0.5;
+    // the same t0: a warm start without a shift, so that nothing else moves the gains
+    EXPECT_EQ(solver->solve(0.0, Eigen::Vector2d(0.2, 0), ref, 1).status, SolverStatus::kNonFinite)
+        << threads << " thread(s)";
+    for (size_t k = 0; k < gains.size(); ++k)
+      EXPECT_EQ(solver->gains()[k], gains[k])
+          << "interval " << k << ", " << threads << " thread(s)";
+    EXPECT_EQ(solver->regularization(), mu) << threads << " thread(s)";
+  }
+}
+
 TEST(TimeGrid, GeometricSumsToHorizonAndGrows) {
   const TimeGrid g = TimeGrid::geometric(30, 1.5, 0.01);
   EXPECT_NEAR(g.horizon(), 1.5, 1e-12);

@@ -42,6 +42,8 @@ class PendulumDynamics : public ocp::Dynamics {
   // The next nan_evaluations evaluations return NaN (a transient fault), then normal ones.
   mutable int nan_evaluations = 0;
   double nan_from_time = std::numeric_limits<double>::infinity();  // NaN at t >= this [s]
+  // a NaN in df/dx (the flow stays finite) at t < this [s]
+  double nan_jacobian_before_time = -std::numeric_limits<double>::infinity();
   int nx() const override { return 2; }
   int nu() const override { return 1; }
   std::unique_ptr<ocp::DynamicsData> createData() const override {
@@ -64,6 +66,7 @@ class PendulumDynamics : public ocp::Dynamics {
     const double ml2 = mass * length * length;
     a << 0, 1, mass * gravity * length * std::cos(x[0]) / ml2, -damping / ml2;
     b << 0, 1 / ml2;
+    if (t < nan_jacobian_before_time) a(1, 0) = std::nan("");
     return flow(d, t, x, u, xdot);
   }
 };

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "aimpc/ocp/problem.h"
@@ -153,8 +154,8 @@ class OcpSolver {
   // calling thread, the Riccati pass with those defects at the current mu (WorkerPool::pipeline:
   // the recursion needs interval N-1 first, so the intervals are modelled N-1 down to 0 and on
   // two threads the pass runs while the other worker models the front; the same arithmetic as
-  // backward()'s first pass, bit for bit). pass_done: the pass completed (l_, k_, expected set;
-  // mu_ is lowered when it is taken, usePipelinedPass); false when a Q_uu was not positive
+  // backward()'s first pass, bit for bit). pass_done: the pass completed (its gains and
+  // expected ready for usePipelinedPass, which lowers mu_); false when a Q_uu was not positive
   // definite or a value not finite: the caller's backward() then decides, from the same mu.
   bool linearizeWithBackward(const ocp::Reference& ref, std::vector<Eigen::VectorXd>& x_next,
                              std::vector<Eigen::VectorXd>& defects, bool& pass_done,
@@ -162,7 +163,9 @@ class OcpSolver {
   // The pipelined pass both solvers use: produce(worker, k) models interval k (a_[k], b_[k],
   // q_[k] and, with defects, its defect), N-1 down to 0 across the workers, while the calling
   // thread steps the Riccati recursion from qf_ (which must be ready) at mu_ as each is done
-  // (WorkerPool::pipeline). True when the pass went through every interval.
+  // (WorkerPool::pipeline). True when the pass went through every interval. Its l, K go to
+  // l_pass_, k_pass_, and into the solution only when usePipelinedPass() takes them: an
+  // iteration whose models fail leaves the last gains untouched, as without the pipeline.
   template <class Produce>
   bool backwardBehind(Produce& produce, const std::vector<Eigen::VectorXd>* defects);
   // In an iteration's first Riccati call: when the pipelined pass went through (pass_done),
@@ -172,7 +175,11 @@ class OcpSolver {
   bool usePipelinedPass(bool& pass_done) {
     const bool use = pass_done;
     pass_done = false;
-    if (use) mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+    if (use) {
+      std::swap(l_, l_pass_);
+      std::swap(k_, k_pass_);
+      mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
+    }
     return use;
   }
   // The interval model linearizeOne() builds for interval k: settings_.linearization, or the
@@ -219,8 +226,8 @@ class OcpSolver {
   std::vector<double> stiffness_;
   // linearizeOne() takes the exact RK4 Jacobians whatever settings_.linearization says
   bool exact_models_ = false;
-  std::vector<Eigen::VectorXd> x_, u_, l_;
-  std::vector<Eigen::MatrixXd> k_, a_, b_;
+  std::vector<Eigen::VectorXd> x_, u_, l_, l_pass_;  // l_pass_, k_pass_: backwardBehind()'s
+  std::vector<Eigen::MatrixXd> k_, k_pass_, a_, b_;
   std::vector<ocp::QuadraticApproximation> q_;
   ocp::QuadraticApproximation qf_;
   RiccatiRecursion riccati_;
@@ -235,8 +242,8 @@ bool OcpSolver::backwardBehind(Produce& produce, const std::vector<Eigen::Vector
   riccati_.start(qf_);
   auto consume = [&](int k) {
     bool non_finite = false;
-    passing = riccati_.step(a_[k], b_[k], q_[k], defects ? &(*defects)[k] : nullptr, mu_, l_[k],
-                            k_[k], non_finite);
+    passing = riccati_.step(a_[k], b_[k], q_[k], defects ? &(*defects)[k] : nullptr, mu_,
+                            l_pass_[k], k_pass_[k], non_finite);
     return passing;
   };
   return pool_.pipeline(n_, produce, consume) == n_ && passing;

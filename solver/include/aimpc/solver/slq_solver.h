@@ -34,7 +34,7 @@ class SlqSolver final : public OcpSolver {
   // (linearized: all finite). With worker threads the workers take the intervals in order as
   // the rollout releases them; once it is done, all threads take the rest from interval N-1
   // down, and the calling thread runs the first Riccati pass behind them (pass_done: it went
-  // through, l_, k_ and expected set, as backward() would have; otherwise solve()'s
+  // through, its gains and expected ready, as backward() would give them; otherwise solve()'s
   // backward() decides). On one thread with exact_rk4 the rollout's steps are the interval
   // models' own. Every interval is computed the same on any thread, and the pass is backward()'s
   // arithmetic, so the result does not depend on the thread count.
