@@ -169,9 +169,7 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     const double accepted = step(
         result,
         [&] {
-          const RiccatiOutcome back =
-              usePipelinedPass(pass_done) ? RiccatiOutcome::kOk : backward(nullptr, expected);
-          return back;
+          return usePipelinedPass(pass_done) ? RiccatiOutcome::kOk : backward(nullptr, expected);
         },
         [&] {
           for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);
