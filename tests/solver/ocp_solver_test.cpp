@@ -402,19 +402,21 @@ TEST_P(OcpSolverContract, WorkerDataFailuresReachTheCaller) {
 namespace aimpc::solver {
 namespace {
 
-// Two worker threads split the interval models and (SQP) the trial evaluations; every sum is
-// taken in node order afterwards, so the iterates are bit-identical to one thread's, with the
-// exact RK4 Jacobians and with the midpoint models (on two threads the SLQ's worker linearizes
-// at the midpoint states its rollout stored).
-TEST_P(OcpSolverContract, TwoThreadsGiveTheSameIteratesAsOne) {
+// Two (and three) worker threads split the interval models and (SQP) the trial evaluations, and
+// the first Riccati pass runs behind the models; every sum is taken in node order afterwards and
+// the pass is the sequential one's arithmetic, so the iterates and the gains are bit-identical
+// to one thread's, with the exact RK4 Jacobians and with the midpoint models (on worker threads
+// the SLQ's workers linearize at the midpoint states its rollout stored).
+TEST_P(OcpSolverContract, WorkerThreadsGiveTheSameIteratesAndGainsAsOne) {
   for (Linearization method : {Linearization::kExactRk4, Linearization::kMidpointRk4}) {
     auto dyn = std::make_shared<testing::PendulumDynamics>();
     const auto p = pendulumProblem(dyn);
     ocp::Reference ref(2, 1);
     ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
-    std::vector<Eigen::VectorXd> states[2];
-    double cost[2];
-    for (int threads = 1; threads <= 2; ++threads) {
+    std::vector<Eigen::VectorXd> states[3];
+    std::vector<Eigen::MatrixXd> gains[3];
+    double cost[3];
+    for (int threads = 1; threads <= 3; ++threads) {
       SolverSettings settings;
       settings.threads = threads;
       settings.max_integration_step = 0.03;
@@ -425,16 +427,19 @@ TEST_P(OcpSolverContract, TwoThreadsGiveTheSameIteratesAsOne) {
         r = solver->solve(0.005 * update, Eigen::Vector2d(M_PI - 0.01 * update, 0.0), ref, 2);
       ASSERT_TRUE(succeeded(r.status)) << toString(r.status);
       states[threads - 1] = solver->states();
+      gains[threads - 1] = solver->gains();
       cost[threads - 1] = r.cost;
     }
-    EXPECT_EQ(cost[0], cost[1]);
-    for (size_t k = 0; k < states[0].size(); ++k)
-      EXPECT_EQ(states[0][k], states[1][k]) << "node " << k;
+    for (int t = 1; t < 3; ++t) {
+      EXPECT_EQ(cost[0], cost[t]) << t + 1 << " threads";
+      for (size_t k = 0; k < states[0].size(); ++k)
+        EXPECT_EQ(states[0][k], states[t][k]) << "node " << k << ", " << t + 1 << " threads";
+      for (size_t k = 0; k < gains[0].size(); ++k)
+        EXPECT_EQ(gains[0][k], gains[t][k]) << "interval " << k << ", " << t + 1 << " threads";
+    }
   }
 }
 
-// Both solvers solve the same discrete problem (composite RK4 dynamics, rectangle-rule cost):
-// converged, they reach the same optimum, and the SQP's defects are closed.
 TEST(SqpSolver, ConvergesToTheOptimumSlqFinds) {
   auto dyn = std::make_shared<testing::PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
