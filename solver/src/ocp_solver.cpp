@@ -226,26 +226,21 @@ bool OcpSolver::linearizeTerminal(const Eigen::VectorXd& x_end, const ocp::Refer
 }
 
 bool OcpSolver::linearize(const ocp::Reference& ref, std::vector<Eigen::VectorXd>* x_next) {
-  for (auto& w : workers_)
-    w->ok = true;
+  clearWorkerFailures();
   auto body = [&](int worker, int begin, int end) {
     Worker& w = *workers_[worker];
     for (int k = begin; k < end; ++k)
       if (!linearizeOne(w, k, x_, u_, ref, x_next ? &(*x_next)[k] : nullptr)) w.ok = false;
   };
   pool_.parallelFor(n_, body, weights_.data());
-  bool all = linearizeTerminal(x_[n_], ref);
-  for (const auto& w : workers_)
-    all = all && w->ok;
-  return all;
+  const bool terminal = linearizeTerminal(x_[n_], ref);
+  return terminal && workersOk();
 }
 
 bool OcpSolver::linearizeWithBackward(const ocp::Reference& ref,
                                       std::vector<Eigen::VectorXd>& x_next,
-                                      std::vector<Eigen::VectorXd>& defects, bool& pass_done,
-                                      double& expected) {
-  for (auto& w : workers_)
-    w->ok = true;
+                                      std::vector<Eigen::VectorXd>& defects, bool& pass_done) {
+  clearWorkerFailures();
   const bool terminal = linearizeTerminal(x_[n_], ref);
   auto produce = [&](int worker, int k) {
     Worker& w = *workers_[worker];
@@ -253,11 +248,8 @@ bool OcpSolver::linearizeWithBackward(const ocp::Reference& ref,
     defects[k] = x_next[k] - x_[k + 1];
   };
   pass_done = backwardBehind(produce, &defects);
-  bool all = terminal;
-  for (const auto& w : workers_)
-    all = all && w->ok;
+  const bool all = terminal && workersOk();
   pass_done = pass_done && all;  // a failed model: the iteration ends
-  if (pass_done) expected = riccati_.expected();
   return all;
 }
 

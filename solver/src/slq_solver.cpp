@@ -52,8 +52,7 @@ double SlqSolver::rollout(ocp::ConstVectorRef x0, const ocp::Reference& ref, dou
 }
 
 double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref,
-                                      bool& linearized, SolverTimings& timings, bool& pass_done,
-                                      double& expected) {
+                                      bool& linearized, SolverTimings& timings, bool& pass_done) {
   const auto start = std::chrono::steady_clock::now();
   pass_done = false;
   if (pool_.threads() == 1) {
@@ -70,8 +69,7 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
   std::atomic<int> ready{0}, next{0};
   int front = 0;
   double cost = kNaN, rollout_us = 0.0;
-  for (auto& w : workers_)
-    w->ok = true;
+  clearWorkerFailures();
   auto behind = [&](int worker, int, int) {
     if (worker == 0) {
       cost = rollout(x0, ref, 0.0, &ready);
@@ -98,11 +96,8 @@ double SlqSolver::rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Referen
         workers_[worker]->ok = false;
     };
     pass_done = backwardBehind(rest, nullptr);
-    linearized = true;
-    for (const auto& w : workers_)
-      linearized = linearized && w->ok;
+    linearized = workersOk();
     pass_done = pass_done && linearized;
-    if (pass_done) expected = riccati_.expected();
   }
   timings.rollout += rollout_us;
   timings.linearization += microsecondsSince(start) - rollout_us;
@@ -131,8 +126,7 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
   // 1.-2. Rollout of the current policy from the measured state, and the interval models around
   // it (as its nodes come out, when there are worker threads).
   bool linearized = false, pass_done = false;  // pass_done: the first Riccati pass came with it
-  double expected = 0.0;
-  double cost = rolloutAndLinearize(x0, ref, linearized, result.timings, pass_done, expected);
+  double cost = rolloutAndLinearize(x0, ref, linearized, result.timings, pass_done);
   if (!std::isfinite(cost) && start_kind == Start::kWarm &&
       settings_.linearization != Linearization::kExactRk4) {
     // The gains from the one-linearization interval models did not hold the rollout (it
@@ -141,7 +135,7 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     result.exact_model_retry = true;
     double unused = 0.0;
     if (linearize(ref, nullptr) && backward(nullptr, unused) == RiccatiOutcome::kOk)
-      cost = rolloutAndLinearize(x0, ref, linearized, result.timings, pass_done, expected);
+      cost = rolloutAndLinearize(x0, ref, linearized, result.timings, pass_done);
     exact_models_ = false;
   }
   if (!std::isfinite(cost)) {
@@ -165,11 +159,12 @@ SolverResult SlqSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     }
     // 3.-4. Backward pass and line search; when no step of the Newton direction descends,
     // raise the Levenberg-Marquardt regularization (shorter, more gradient-like steps) and retry.
-    double new_cost = cost;
+    double expected = 0.0, new_cost = cost;
     const double accepted = step(
         result,
         [&] {
-          return usePipelinedPass(pass_done) ? RiccatiOutcome::kOk : backward(nullptr, expected);
+          return usePipelinedPass(pass_done, expected) ? RiccatiOutcome::kOk
+                                                       : backward(nullptr, expected);
         },
         [&] {
           for (double alpha = 1.0; alpha >= settings_.min_step * (1 - 1e-12);

@@ -20,8 +20,7 @@ SqpSolver::SqpSolver(const ocp::OptimalControlProblem& problem, TimeGrid grid,
 
 bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref, double alpha,
                               double& cost, double& defect) {
-  for (auto& w : workers_)
-    w->ok = true;
+  clearWorkerFailures();
   for (int k = 0; k <= n_; ++k)
     xt_[k] = x_[k] + alpha * dx_[k];
   for (int k = 0; k < n_; ++k)
@@ -40,8 +39,7 @@ bool SqpSolver::evaluateTrial(ocp::ConstVectorRef x0, const ocp::Reference& ref,
     }
   };
   pool_.parallelFor(n_, body, substep_weights_.data());
-  for (const auto& w : workers_)
-    if (!w->ok) return false;
+  if (!workersOk()) return false;
   cost = ocp::terminalCost(problem_, workers_[0]->data, ref, t_[n_], xt_[n_]);
   double sq = (x0 - xt_[0]).squaredNorm();
   for (int k = 0; k < n_; ++k) {
@@ -69,8 +67,7 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     const auto start = std::chrono::steady_clock::now();
     if (settings_.adaptive_substeps && (it > 0 || start_kind == Start::kWarm)) adaptSubsteps(true);
     bool pass_done = false;  // the first Riccati pass, behind the interval models
-    double expected = 0.0;
-    const bool lin_ok = linearizeWithBackward(ref, f_, c_, pass_done, expected);
+    const bool lin_ok = linearizeWithBackward(ref, f_, c_, pass_done);
     double cost = qf_.value, sq = (x0 - x_[0]).squaredNorm();
     for (int k = 0; k < n_; ++k) {
       cost += q_[k].value;
@@ -92,8 +89,9 @@ SolverResult SqpSolver::solve(double t0, ocp::ConstVectorRef x0, const ocp::Refe
     const double accepted = step(
         result,
         [&] {
+          double expected = 0.0;
           const RiccatiOutcome back =
-              usePipelinedPass(pass_done) ? RiccatiOutcome::kOk : backward(&c_, expected);
+              usePipelinedPass(pass_done, expected) ? RiccatiOutcome::kOk : backward(&c_, expected);
           if (back != RiccatiOutcome::kOk) return back;
           dx_[0] = x0 - x_[0];
           RiccatiRecursion::forward(a_, b_, &c_, l_, k_, dx_, du_);

@@ -116,6 +116,22 @@ ocp::OptimalControlProblem pendulumProblem(std::shared_ptr<PendulumDynamics> dyn
   return p;
 }
 
+// The pendulum problem held at theta = 0 on 30 intervals over 1.5 s, for the failure tests: its
+// dynamics (faults to inject), reference and a solver of `algorithm` on `threads` threads.
+struct PendulumSolver {
+  PendulumSolver(Algorithm algorithm, int threads) {
+    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
+    SolverSettings settings;
+    settings.algorithm = algorithm;
+    settings.threads = threads;
+    solver = makeOcpSolver(problem, TimeGrid::uniform(30, 1.5), settings);
+  }
+  std::shared_ptr<PendulumDynamics> dyn = std::make_shared<PendulumDynamics>();
+  const ocp::OptimalControlProblem problem = pendulumProblem(dyn);
+  ocp::Reference ref{2, 1};
+  std::unique_ptr<OcpSolver> solver;
+};
+
 TEST_P(OcpSolverContract, SwingsPendulumUpFromRest) {
   auto dyn = std::make_shared<PendulumDynamics>();
   const auto p = pendulumProblem(dyn);
@@ -265,13 +281,8 @@ TEST_P(OcpSolverContract, NonFiniteDynamicsFailAndKeepTheLastSolution) {
 // goes on once they are finite again.
 TEST_P(OcpSolverContract, DynamicsFailingHalfwayFailWithWorkerThreads) {
   for (int threads : {1, 2}) {
-    auto dyn = std::make_shared<PendulumDynamics>();
-    const auto p = pendulumProblem(dyn);
-    ocp::Reference ref(2, 1);
-    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
-    SolverSettings settings;
-    settings.threads = threads;
-    const auto solver = make(p, TimeGrid::uniform(30, 1.5), settings);
+    PendulumSolver ps(GetParam(), threads);
+    const auto& [dyn, problem, ref, solver] = ps;
     ASSERT_TRUE(succeeded(solver->solve(0.0, Eigen::Vector2d(0.2, 0), ref, 2).status));
     dyn->nan_from_time = 0.75;
     EXPECT_EQ(solver->solve(0.01, Eigen::Vector2d(0.2, 0), ref, 1).status, SolverStatus::kNonFinite)
@@ -290,13 +301,8 @@ TEST_P(OcpSolverContract, DynamicsFailingHalfwayFailWithWorkerThreads) {
 // its gains to itself until they are taken.
 TEST_P(OcpSolverContract, FailedIntervalModelsLeaveTheGainsUntouched) {
   for (int threads : {1, 2}) {
-    auto dyn = std::make_shared<PendulumDynamics>();
-    const auto p = pendulumProblem(dyn);
-    ocp::Reference ref(2, 1);
-    ref.setConstant(Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1));
-    SolverSettings settings;
-    settings.threads = threads;
-    const auto solver = make(p, TimeGrid::uniform(30, 1.5), settings);
+    PendulumSolver ps(GetParam(), threads);
+    const auto& [dyn, problem, ref, solver] = ps;
     ASSERT_TRUE(succeeded(solver->solve(0.0, Eigen::Vector2d(0.2, 0), ref, 2).status));
     const std::vector<Eigen::MatrixXd> gains = solver->gains();
     const double mu = solver->regularization();

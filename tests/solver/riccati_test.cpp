@@ -31,6 +31,14 @@ Eigen::MatrixXd spd(int n, std::mt19937& rng) {
   return m * m.transpose() / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
 }
 
+// The gains l_k (nu) and K_k (nu x nx) of n intervals, zeroed.
+struct Gains {
+  Gains(int nx, int nu, int n)
+      : l(n, Eigen::VectorXd::Zero(nu)), k(n, Eigen::MatrixXd::Zero(nu, nx)) {}
+  std::vector<Eigen::VectorXd> l;
+  std::vector<Eigen::MatrixXd> k;
+};
+
 LqProblem randomProblem(int nx, int nu, int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g;
@@ -114,15 +122,14 @@ TEST_P(RiccatiSizes, MatchesTheDenseKktSolutionWithDefects) {
   const int n = 6;
   const LqProblem p = randomProblem(nx, nu, n, 7u + nx);
   RiccatiRecursion riccati(nx, nu);
-  std::vector<Eigen::VectorXd> l(n, Eigen::VectorXd::Zero(nu)), dx(n + 1, Eigen::VectorXd(nx)),
-      du(n, Eigen::VectorXd(nu));
-  std::vector<Eigen::MatrixXd> k(n, Eigen::MatrixXd::Zero(nu, nx));
+  Gains g(nx, nu, n);
+  std::vector<Eigen::VectorXd> dx(n + 1, Eigen::VectorXd(nx)), du(n, Eigen::VectorXd(nu));
   double mu = 0.0, expected = 0.0;
-  ASSERT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{0.0, 1e8, 10.0}, mu, l, k,
-                             expected),
+  ASSERT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{0.0, 1e8, 10.0}, mu, g.l,
+                             g.k, expected),
             RiccatiOutcome::kOk);
   dx[0] = p.dx0;
-  RiccatiRecursion::forward(p.a, p.b, &p.c, l, k, dx, du);
+  RiccatiRecursion::forward(p.a, p.b, &p.c, g.l, g.k, dx, du);
   std::vector<Eigen::VectorXd> dx_ref, du_ref;
   kktSolution(p, dx_ref, du_ref);
   for (int i = 0; i <= n; ++i)
@@ -141,16 +148,15 @@ TEST(Riccati, RaisesTheRegularizationUntilQuuIsPositiveDefinite) {
   for (auto& bk : p.b)
     bk.setZero();  // Q_uu = q.duu + mu I exactly
   RiccatiRecursion riccati(16, 6);
-  std::vector<Eigen::VectorXd> l(3, Eigen::VectorXd::Zero(6));
-  std::vector<Eigen::MatrixXd> k(3, Eigen::MatrixXd::Zero(6, 16));
+  Gains g(16, 6, 3);
   double mu = 1e-6, expected = 0.0;
-  ASSERT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, l,
-                             k, expected),
+  ASSERT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, g.l,
+                             g.k, expected),
             RiccatiOutcome::kOk);
   EXPECT_DOUBLE_EQ(mu, 10.0 / 10.0);  // 1e-6 -> ... -> 10 (first > 2), then / 10
   mu = 1e-6;
-  EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1.0, 10.0}, mu, l,
-                             k, expected),
+  EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1.0, 10.0}, mu, g.l,
+                             g.k, expected),
             RiccatiOutcome::kRegularizationLimit);
 }
 
@@ -160,11 +166,10 @@ TEST(Riccati, NonFiniteQuuIsNonFiniteNotARegularizationFailure) {
   LqProblem p = randomProblem(10, 3, 4, 5u);
   p.q[1].duu(1, 1) = std::numeric_limits<double>::quiet_NaN();
   RiccatiRecursion riccati(10, 3);
-  std::vector<Eigen::VectorXd> l(4, Eigen::VectorXd::Zero(3));
-  std::vector<Eigen::MatrixXd> k(4, Eigen::MatrixXd::Zero(3, 10));
+  Gains g(10, 3, 4);
   double mu = 1e-6, expected = 0.0;
-  EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, l,
-                             k, expected),
+  EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, g.l,
+                             g.k, expected),
             RiccatiOutcome::kNonFinite);
   EXPECT_EQ(mu, 1e-6);
 }
@@ -173,21 +178,20 @@ TEST(Riccati, NonFiniteQuuIsNonFiniteNotARegularizationFailure) {
 TEST(Riccati, StepByStepIsTheBackwardPass) {
   const LqProblem p = randomProblem(16, 6, 5, 7u);
   RiccatiRecursion whole(16, 6), steps(16, 6);
-  std::vector<Eigen::VectorXd> l(5, Eigen::VectorXd::Zero(6)), ls = l;
-  std::vector<Eigen::MatrixXd> k(5, Eigen::MatrixXd::Zero(6, 16)), ks = k;
+  Gains g(16, 6, 5), gs(16, 6, 5);
   double mu = 1e-6, expected = 0.0;
-  ASSERT_EQ(whole.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{1e-8, 1e8, 10.0}, mu, l, k,
+  ASSERT_EQ(whole.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{1e-8, 1e8, 10.0}, mu, g.l, g.k,
                            expected),
             RiccatiOutcome::kOk);
   steps.start(p.qf);
   for (int i = 4; i >= 0; --i) {
     bool non_finite = true;
-    ASSERT_TRUE(steps.step(p.a[i], p.b[i], p.q[i], &p.c[i], 1e-6, ls[i], ks[i], non_finite));
+    ASSERT_TRUE(steps.step(p.a[i], p.b[i], p.q[i], &p.c[i], 1e-6, gs.l[i], gs.k[i], non_finite));
     EXPECT_FALSE(non_finite);
   }
   for (int i = 0; i < 5; ++i) {
-    EXPECT_EQ(ls[i], l[i]) << i;
-    EXPECT_EQ(ks[i], k[i]) << i;
+    EXPECT_EQ(gs.l[i], g.l[i]) << i;
+    EXPECT_EQ(gs.k[i], g.k[i]) << i;
   }
   EXPECT_EQ(steps.expected(), expected);
 }

@@ -135,8 +135,17 @@ class OcpSolver {
     explicit Worker(const ocp::OptimalControlProblem& p);
     ocp::ProblemData data;
     IntervalWorkspace interval;
-    bool ok = true;
+    bool ok = true;  // false once an evaluation of the current parallel phase failed
   };
+  void clearWorkerFailures() {
+    for (auto& w : workers_)
+      w->ok = true;
+  }
+  bool workersOk() const {
+    for (const auto& w : workers_)
+      if (!w->ok) return false;
+    return true;
+  }
   void setTimes(double t0);
   // Re-interpolates x_, u_, k_ from the old node times onto t0 + offsets (t0 >= t_[0]).
   void shiftTo(double t0);
@@ -154,12 +163,11 @@ class OcpSolver {
   // calling thread, the Riccati pass with those defects at the current mu (WorkerPool::pipeline:
   // the recursion needs interval N-1 first, so the intervals are modelled N-1 down to 0 and on
   // two threads the pass runs while the other worker models the front; the same arithmetic as
-  // backward()'s first pass, bit for bit). pass_done: the pass completed (its gains and
-  // expected ready for usePipelinedPass, which lowers mu_); false when a Q_uu was not positive
+  // backward()'s first pass, bit for bit). pass_done: the pass completed on models that were
+  // all finite (its gains ready for usePipelinedPass); false when a Q_uu was not positive
   // definite or a value not finite: the caller's backward() then decides, from the same mu.
   bool linearizeWithBackward(const ocp::Reference& ref, std::vector<Eigen::VectorXd>& x_next,
-                             std::vector<Eigen::VectorXd>& defects, bool& pass_done,
-                             double& expected);
+                             std::vector<Eigen::VectorXd>& defects, bool& pass_done);
   // The pipelined pass both solvers use: produce(worker, k) models interval k (a_[k], b_[k],
   // q_[k] and, with defects, its defect), N-1 down to 0 across the workers, while the calling
   // thread steps the Riccati recursion from qf_ (which must be ready) at mu_ as each is done
@@ -169,15 +177,16 @@ class OcpSolver {
   template <class Produce>
   bool backwardBehind(Produce& produce, const std::vector<Eigen::VectorXd>* defects);
   // In an iteration's first Riccati call: when the pipelined pass went through (pass_done),
-  // takes it in place of backward(), with mu_ lowered as backward() lowers it after a success,
-  // and returns true; pass_done is cleared either way (a retry after no descent, with mu
-  // raised, passes again).
-  bool usePipelinedPass(bool& pass_done) {
+  // takes it in place of backward() (its gains, its expected decrease, mu_ lowered as
+  // backward() lowers it after a success) and returns true; pass_done is cleared either way (a
+  // retry after no descent, with mu raised, passes again).
+  bool usePipelinedPass(bool& pass_done, double& expected) {
     const bool use = pass_done;
     pass_done = false;
     if (use) {
       std::swap(l_, l_pass_);
       std::swap(k_, k_pass_);
+      expected = riccati_.expected();
       mu_ = std::max(settings_.min_regularization, mu_ / settings_.regularization_factor);
     }
     return use;

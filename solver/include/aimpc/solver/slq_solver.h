@@ -34,7 +34,7 @@ class SlqSolver final : public OcpSolver {
   // (linearized: all finite). With worker threads the workers take the intervals in order as
   // the rollout releases them; once it is done, all threads take the rest from interval N-1
   // down, and the calling thread runs the first Riccati pass behind them (pass_done: it went
-  // through, its gains and expected ready, as backward() would give them; otherwise solve()'s
+  // through on finite models, its gains ready for usePipelinedPass; otherwise solve()'s
   // backward() decides). On one thread with exact_rk4 the rollout's steps are the interval
   // models' own. Every interval is computed the same on any thread, and the pass is backward()'s
   // arithmetic, so the result does not depend on the thread count.
@@ -42,7 +42,7 @@ class SlqSolver final : public OcpSolver {
   // models (not exact_rk4) once, with the gains of the exact RK4 Jacobians around the last
   // solution (exact_models_): at a 2 ms MPC period the heavy door's MRAC run diverged there.
   double rolloutAndLinearize(ocp::ConstVectorRef x0, const ocp::Reference& ref, bool& linearized,
-                             SolverTimings& timings, bool& pass_done, double& expected);
+                             SolverTimings& timings, bool& pass_done);
   std::vector<Eigen::VectorXd> xt_, ut_;
   // midpoint_rk4 with worker threads: the midpoint state of each substep of each interval (up to
   // its most substeps), from the rollout
