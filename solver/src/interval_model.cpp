@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "aimpc/model/all_finite.h"
+#include "aimpc/solver/fixed_sizes.h"
 
 namespace aimpc::solver {
 
@@ -25,15 +26,62 @@ IntervalWorkspace::IntervalWorkspace(int nx, int nu)
 namespace {
 
 // out = s A m, using A = [0 I; A_vq A_vv] when second_order (the top rows are m's bottom rows).
-void scaledJacobianProduct(double s, const Eigen::MatrixXd& a, const Eigen::MatrixXd& m,
-                           bool second_order, Eigen::MatrixXd& out) {
+// Any Eigen matrices or maps: compile-time sizes take unrolled products (fixed_sizes.h).
+template <class A, class M, class Out>
+void scaledJacobianProduct(double s, const A& a, const M& m, bool second_order, Out&& out) {
   if (!second_order) {
-    out.noalias() = s * a * m;
+    smallProduct(out, s, a, m);
     return;
   }
+  constexpr int kNx = A::RowsAtCompileTime, kNv = kNx == Eigen::Dynamic ? kNx : kNx / 2;
   const Eigen::Index nv = a.rows() / 2;
-  out.topRows(nv) = s * m.bottomRows(nv);
-  out.bottomRows(nv).noalias() = s * a.bottomRows(nv) * m;
+  out.template topRows<kNv>(nv) = s * m.template bottomRows<kNv>(nv);
+  smallProduct(out.template bottomRows<kNv>(nv), s, a.template bottomRows<kNv>(nv), m);
+}
+
+// rk4JacobiansOfLinearWithBound with compile-time sizes (fixed_sizes.h; Eigen::Dynamic: any).
+template <int NX, int NU>
+double rk4JacobiansOfLinearWithBoundSized(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c,
+                                          double hs, IntervalWorkspace& w, double enough,
+                                          ocp::MatrixRef ad_ref, ocp::MatrixRef bd_ref) {
+  using MatXX = Eigen::Matrix<double, NX, NX>;
+  using MatXU = Eigen::Matrix<double, NX, NU>;
+  using Stride = Eigen::OuterStride<>;
+  constexpr int kNv = NX == Eigen::Dynamic ? NX : NX / 2;
+  const Eigen::Index nx = a_c.rows(), nu = b_c.cols(), nv = nx / 2;
+  const Eigen::Map<const MatXX> a(a_c.data(), nx, nx);
+  const Eigen::Map<const MatXU> b(b_c.data(), nx, nu);
+  Eigen::Map<MatXX> p2(w.p2.data(), nx, nx), p3(w.psi.data(), nx, nx), p4(w.p4.data(), nx, nx),
+      psi(w.phi_sub.data(), nx, nx);
+  Eigen::Map<MatXX, 0, Stride> ad(ad_ref.data(), nx, nx, Stride(ad_ref.outerStride()));
+  Eigen::Map<MatXU, 0, Stride> bd(bd_ref.data(), nx, nu, Stride(bd_ref.outerStride()));
+  const bool second_order = isSecondOrder(a_c) && (b_c.topRows(nv).array() == 0.0).all();
+  const auto norm = [](const auto& p, double power) {
+    return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
+  };
+  // powers of A: A^2, A^3, A^4; the bound from A^2, A^4 and, if needed, A^8
+  scaledJacobianProduct(1.0, a, a, second_order, p2);
+  scaledJacobianProduct(1.0, a, p2, second_order, p3);
+  scaledJacobianProduct(1.0, a, p3, second_order, p4);
+  double rho = norm(p2, 2.0);
+  if (rho > enough) rho = norm(p4, 4.0);
+  if (rho > enough) {
+    smallProduct(psi, 1.0, p4, p4);
+    rho = norm(psi, 8.0);
+  }
+  // Phi = I + X + X^2/2 + X^3/6 + X^4/24 and Psi = I + X/2 + X^2/6 + X^3/24 (X = hs A);
+  // Gamma = hs Psi B
+  const double h2 = hs * hs, h3 = h2 * hs, h4 = h3 * hs;
+  ad = hs * a + (h2 / 2.0) * p2 + (h3 / 6.0) * p3 + (h4 / 24.0) * p4;
+  ad.diagonal().array() += 1.0;
+  psi = (hs / 2.0) * a + (h2 / 6.0) * p2 + (h3 / 24.0) * p3;
+  psi.diagonal().array() += 1.0;
+  if (second_order)
+    smallProduct(bd, hs, psi.template rightCols<kNv>(nv), b.template bottomRows<kNv>(nv));
+  else
+    smallProduct(bd, hs, psi, b);
+  return model::allFinite(ad) && model::allFinite(bd) ? rho
+                                                      : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -94,34 +142,10 @@ bool rk4JacobiansOfLinear(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c
 double rk4JacobiansOfLinearWithBound(const Eigen::MatrixXd& a_c, const Eigen::MatrixXd& b_c,
                                      double hs, IntervalWorkspace& w, double enough,
                                      ocp::MatrixRef ad, ocp::MatrixRef bd) {
-  const Eigen::Index nv = a_c.rows() / 2;
-  const bool second_order = isSecondOrder(a_c) && (b_c.topRows(nv).array() == 0.0).all();
-  const auto norm = [](const Eigen::MatrixXd& p, double power) {
-    return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
-  };
-  // powers of A: A^2 (p2), A^3 (psi), A^4 (p4); the bound from A^2, A^4 and, if needed, A^8
-  scaledJacobianProduct(1.0, a_c, a_c, second_order, w.p2);
-  scaledJacobianProduct(1.0, a_c, w.p2, second_order, w.psi);
-  scaledJacobianProduct(1.0, a_c, w.psi, second_order, w.p4);
-  double rho = norm(w.p2, 2.0);
-  if (rho > enough) rho = norm(w.p4, 4.0);
-  if (rho > enough) {
-    w.phi_sub.noalias() = w.p4 * w.p4;
-    rho = norm(w.phi_sub, 8.0);
-  }
-  // Phi = I + X + X^2/2 + X^3/6 + X^4/24 and Psi = I + X/2 + X^2/6 + X^3/24 (X = hs A);
-  // Gamma = hs Psi B
-  const double h2 = hs * hs, h3 = h2 * hs, h4 = h3 * hs;
-  ad = hs * a_c + (h2 / 2.0) * w.p2 + (h3 / 6.0) * w.psi + (h4 / 24.0) * w.p4;
-  ad.diagonal().array() += 1.0;
-  w.phi_sub = (hs / 2.0) * a_c + (h2 / 6.0) * w.p2 + (h3 / 24.0) * w.psi;
-  w.phi_sub.diagonal().array() += 1.0;
-  if (second_order)
-    bd.noalias() = hs * w.phi_sub.rightCols(nv) * b_c.bottomRows(nv);
-  else
-    bd.noalias() = hs * w.phi_sub * b_c;
-  return model::allFinite(ad) && model::allFinite(bd) ? rho
-                                                      : std::numeric_limits<double>::quiet_NaN();
+  return withFixedSizes(
+      static_cast<int>(a_c.rows()), static_cast<int>(b_c.cols()), [&]<int NX, int NU>() {
+        return rk4JacobiansOfLinearWithBoundSized<NX, NU>(a_c, b_c, hs, w, enough, ad, bd);
+      });
 }
 
 bool linearizeInterval(const ocp::Dynamics& f, ocp::DynamicsData& data, Linearization method,

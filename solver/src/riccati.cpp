@@ -4,6 +4,7 @@
 
 #include "aimpc/model/all_finite.h"
 #include "aimpc/model/dense_cholesky.h"
+#include "aimpc/solver/fixed_sizes.h"
 
 namespace aimpc::solver {
 
@@ -21,7 +22,10 @@ RiccatiRecursion::RiccatiRecursion(int nx, int nu)
       g_(Eigen::VectorXd::Zero(nx + nu)),
       qu_(Eigen::VectorXd::Zero(nu)),
       quu_inv_diag_(Eigen::VectorXd::Zero(nu)),
-      lk_(nu, nx + 1) {}
+      lk_(nu, nx + 1),
+      step_(withFixedSizes(nx, nu, []<int NX, int NU>() -> StepFunction {
+        return &RiccatiRecursion::stepSized<NX, NU>;
+      })) {}
 
 void RiccatiRecursion::start(const ocp::QuadraticApproximation& qf) {
   s_ = qf.dxx;
@@ -32,15 +36,45 @@ void RiccatiRecursion::start(const ocp::QuadraticApproximation& qf) {
 bool RiccatiRecursion::step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
                             const ocp::QuadraticApproximation& q, const Eigen::VectorXd* defect,
                             double mu, Eigen::VectorXd& l, Eigen::MatrixXd& k, bool& non_finite) {
+  return (this->*step_)(a, b, q, defect, mu, l, k, non_finite);
+}
+
+template <int NX, int NU>
+bool RiccatiRecursion::stepSized(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                                 const ocp::QuadraticApproximation& q,
+                                 const Eigen::VectorXd* defect, double mu, Eigen::VectorXd& l,
+                                 Eigen::MatrixXd& k, bool& non_finite) {
+  constexpr int NXU = sumOfSizes(NX, NU);
+  using MatXX = Eigen::Matrix<double, NX, NX>;
+  using MatUX = Eigen::Matrix<double, NU, NX>;
+  using VecX = Eigen::Matrix<double, NX, 1>;
+  using VecU = Eigen::Matrix<double, NU, 1>;
+  const int nx = nx_, nu = nu_, nxu = nx_ + nu_;
+  // the members seen with the compile-time sizes (with Eigen::Dynamic: as they are)
+  Eigen::Map<MatXX> s(s_.data(), nx, nx);
+  Eigen::Map<VecX> sv(sv_.data(), nx);
+  Eigen::Map<Eigen::Matrix<double, NX, NXU>> ab(ab_.data(), nx, nxu), sab(sab_.data(), nx, nxu);
+  Eigen::Map<Eigen::Matrix<double, NXU, NXU>> h(h_.data(), nxu, nxu);
+  Eigen::Map<Eigen::Matrix<double, NXU, 1>> g(g_.data(), nxu);
+  Eigen::Map<MatUX> qux(qux_.data(), nu, nx), km(k.data(), nu, nx);
+  Eigen::Map<VecU> qu(qu_.data(), nu);
   non_finite = false;
-  if (defect) sv_.noalias() += s_ * *defect;  // s' = s + S c
-  ab_.leftCols(nx_) = a;
-  ab_.rightCols(nu_) = b;
-  sab_.noalias() = s_ * ab_;
-  h_.noalias() = ab_.transpose() * sab_;  // [A^T S A, A^T S B; B^T S A, B^T S B]
-  g_.noalias() = ab_.transpose() * sv_;   // [A^T s'; B^T s']
-  qu_ = q.du + g_.tail(nu_);
-  qux_ = q.dux + h_.bottomLeftCorner(nu_, nx_);
+  if (defect) sv.noalias() += s * Eigen::Map<const VecX>(defect->data(), nx);  // s' = s + S c
+  ab.leftCols(nx) = Eigen::Map<const MatXX>(a.data(), nx, nx);
+  ab.rightCols(nu) = Eigen::Map<const Eigen::Matrix<double, NX, NU>>(b.data(), nx, nu);
+  smallProduct(sab, 1.0, s, ab);
+  // H = [A B]^T S [A B] = [A^T S A, A^T S B; B^T S A, B^T S B]: symmetric, so with fixed sizes
+  // the dot products of its lower triangle
+  if constexpr (NX != Eigen::Dynamic) {
+    for (int j = 0; j < nxu; ++j)
+      for (int i = j; i < nxu; ++i)
+        h(i, j) = h(j, i) = ab.col(i).dot(sab.col(j));
+  } else {
+    h.noalias() = ab.transpose() * sab;
+  }
+  g.noalias() = ab.transpose() * sv;  // [A^T s'; B^T s']
+  qu = Eigen::Map<const VecU>(q.du.data(), nu) + g.tail(nu);
+  qux = Eigen::Map<const MatUX>(q.dux.data(), nu, nx) + h.bottomLeftCorner(nu, nx);
   quu_ = q.duu + h_.bottomRightCorner(nu_, nu_);
   quu_.diagonal().array() += mu;
   if (!model::choleskyFactor(quu_, quu_factor_, quu_inv_diag_)) {
@@ -53,13 +87,13 @@ bool RiccatiRecursion::step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   l = lk_.col(0);
   k = lk_.rightCols(nx_);
   expected_ += l.dot(qu_);
-  sv_ = q.dx + g_.head(nx_);
-  sv_.noalias() += k.transpose() * qu_;
-  s_ = q.dxx + h_.topLeftCorner(nx_, nx_);
-  s_.noalias() += qux_.transpose() * k;
-  for (Eigen::Index j = 0; j < s_.cols(); ++j)  // symmetrized in place: no temporary
-    for (Eigen::Index i = j + 1; i < s_.rows(); ++i)
-      s_(i, j) = s_(j, i) = 0.5 * (s_(i, j) + s_(j, i));
+  sv = Eigen::Map<const VecX>(q.dx.data(), nx) + g.head(nx);
+  sv.noalias() += km.transpose() * qu;
+  s = Eigen::Map<const MatXX>(q.dxx.data(), nx, nx) + h.topLeftCorner(nx, nx);
+  smallProductAdd(s, qux.transpose(), km);
+  for (Eigen::Index j = 0; j < nx; ++j)  // symmetrized in place: no temporary
+    for (Eigen::Index i = j + 1; i < nx; ++i)
+      s(i, j) = s(j, i) = 0.5 * (s(i, j) + s(j, i));
   if (!model::allFinite(sv_) || !model::allFinite(s_)) {
     non_finite = true;
     return false;

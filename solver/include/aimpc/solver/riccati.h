@@ -16,7 +16,8 @@
 // (at least to 1e-9) and the pass restarts, up to mu_max; after a pass mu shrinks by `factor`
 // (not below mu_min). Dimensions: A nx x nx, B nx x nu, K nu x nx. No allocation. The products
 // are taken with [A B] as one matrix (H = [A B]^T S [A B] gives Qxx, Qux and Quu at once, two
-// products where there were five) and Q_uu is factored by model/dense_cholesky.h.
+// products where there were five) and Q_uu is factored by model/dense_cholesky.h. The shipped
+// robots' sizes take compile-time-sized products (fixed_sizes.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -65,12 +66,22 @@ class RiccatiRecursion {
             const ocp::QuadraticApproximation& qf, const std::vector<Eigen::VectorXd>* defects,
             double mu, std::vector<Eigen::VectorXd>& l, std::vector<Eigen::MatrixXd>& k,
             double& expected, bool& non_finite);
+  // step() for compile-time sizes (fixed_sizes.h), chosen at construction
+  template <int NX, int NU>
+  bool stepSized(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                 const ocp::QuadraticApproximation& q, const Eigen::VectorXd* defect, double mu,
+                 Eigen::VectorXd& l, Eigen::MatrixXd& k, bool& non_finite);
+  using StepFunction = bool (RiccatiRecursion::*)(const Eigen::MatrixXd&, const Eigen::MatrixXd&,
+                                                  const ocp::QuadraticApproximation&,
+                                                  const Eigen::VectorXd*, double, Eigen::VectorXd&,
+                                                  Eigen::MatrixXd&, bool&);
   int nx_, nu_;
   Eigen::MatrixXd s_, ab_, sab_, h_, quu_, qux_, quu_factor_;
   Eigen::VectorXd sv_, g_, qu_, quu_inv_diag_;
   // [Qu Qux] in, [l K] out of the solve with Q_uu (rows: inputs)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> lk_;
   double expected_ = 0.0;
+  StepFunction step_;
 };
 
 }  // namespace aimpc::solver
