@@ -157,6 +157,9 @@ std::string doorStatsJson(const BenchMpcOptions& o, solver::Algorithm algorithm,
       r.mpc_failures, r.succeeded(), r.max_tilt_deg, r.door_rmse_estimated_deg);
 }
 
+// Untimed updates of the configured solver on one thread before the timed runs (benchMpc).
+constexpr int kWarmupUpdates = 200;
+
 std::string threadsKey(int threads) {
   return threads == 1   ? "one_thread"
          : threads == 2 ? "two_threads"
@@ -233,6 +236,11 @@ std::string benchMpc(const BenchMpcOptions& options) {
   const solver::TimeGrid& grid = settings.grid;
   BenchMpcOptions circle = o;
   if (circle.updates <= 0) circle.updates = 600;
+  // An untimed run first: the first run of a process was 5-10 % slower in p50 and several
+  // times slower in p99 (the first touches of its memory and code), whichever solver it was.
+  BenchMpcOptions warmup = circle;
+  warmup.updates = kWarmupUpdates;
+  run(robot, warmup, settings);
   const std::string tail = solversJson(o, [&](solver::Algorithm a, int threads) {
     mpc::MpcSettings s = settings;
     s.solver.algorithm = a;
@@ -243,10 +251,11 @@ std::string benchMpc(const BenchMpcOptions& options) {
       "{{\"benchmark\": \"mpc\", \"problem\": \"{}\", \"nx\": {}, \"nu\": {}, \"horizon_s\": "
       "{:.3f}, "
       "\"intervals\": {}, \"first_step_s\": {:.4f}, \"last_step_s\": {:.4f}, "
-      "\"mpc_period_s\": 0.005, \"updates\": {}, "
+      "\"mpc_period_s\": 0.005, \"updates\": {}, \"warmup_updates\": {}, "
       "\"iterations_per_update\": {}, \"config\": \"{}\", {}}}",
       o.problem, robot.nx(), robot.nu(), grid.horizon(), grid.intervals(), grid.steps.front(),
-      grid.steps.back(), circle.updates, settings.iterations_per_update, config_path, tail);
+      grid.steps.back(), circle.updates, kWarmupUpdates, settings.iterations_per_update,
+      config_path, tail);
 }
 
 }  // namespace aimpc::apps
