@@ -195,37 +195,40 @@ TEST(IntervalModel, StiffnessBoundLiesJustAboveTheSpectralRadius) {
 
 // The power-series form with its bound against Horner's form and spectralRadiusBound: the same
 // Jacobians to rounding and the same bound at each number of squarings, for a dense A and for
-// the second-order form [0 I; A_q A_v] with B = [0; B_v] (the blocked products).
+// the second-order form [0 I; A_q A_v] with B = [0; B_v] (the blocked products); at the
+// compile-time sizes of fixed_sizes.h (16 x 6, 10 x 3, 8 x 4) and a dynamic one (6 x 2).
 TEST(IntervalModel, PowerSeriesJacobiansCarryTheStiffnessBound) {
   std::mt19937 rng(3);
   std::normal_distribution<double> normal(0.0, 3.0);
-  for (bool second_order : {false, true}) {
-    const int nx = 6, nu = 2, nv = 3;
-    Eigen::MatrixXd a(nx, nx), b(nx, nu);
-    for (int i = 0; i < nx * nx; ++i)
-      a.data()[i] = normal(rng);
-    for (int i = 0; i < nx * nu; ++i)
-      b.data()[i] = normal(rng);
-    if (second_order) {
-      a.topRows(nv).setZero();
-      a.topRightCorner(nv, nv).setIdentity();
-      b.topRows(nv).setZero();
+  for (const auto& [nx, nu] :
+       {std::pair{6, 2}, std::pair{16, 6}, std::pair{10, 3}, std::pair{8, 4}})
+    for (bool second_order : {false, true}) {
+      const int nv = nx / 2;
+      Eigen::MatrixXd a(nx, nx), b(nx, nu);
+      for (int i = 0; i < nx * nx; ++i)
+        a.data()[i] = normal(rng);
+      for (int i = 0; i < nx * nu; ++i)
+        b.data()[i] = normal(rng);
+      if (second_order) {
+        a.topRows(nv).setZero();
+        a.topRightCorner(nv, nv).setIdentity();
+        b.topRows(nv).setZero();
+      }
+      IntervalWorkspace w(nx, nu);
+      Eigen::MatrixXd ad(nx, nx), bd(nx, nu), ad_ref(nx, nx), bd_ref(nx, nu);
+      const double hs = 0.05;
+      ASSERT_TRUE(rk4JacobiansOfLinear(a, b, hs, 1, w, ad_ref, bd_ref));
+      const double full = spectralRadiusBound(a, w, 0.0);
+      const Eigen::MatrixXd a2 = a * a;
+      const double b2 = std::sqrt(a2.cwiseAbs().colwise().sum().maxCoeff());
+      for (double enough : {1e9, 0.5 * (b2 + full), 0.0}) {
+        const double rho = rk4JacobiansOfLinearWithBound(a, b, hs, w, enough, ad, bd);
+        EXPECT_NEAR(rho, spectralRadiusBound(a, w, enough), 1e-12 * rho) << enough;
+        EXPECT_LT((ad - ad_ref).norm(), 1e-13 * ad_ref.norm()) << nx << " " << second_order;
+        EXPECT_LT((bd - bd_ref).norm(), 1e-13 * bd_ref.norm()) << nx << " " << second_order;
+      }
+      EXPECT_NEAR(rk4JacobiansOfLinearWithBound(a, b, hs, w, 0.0, ad, bd), full, 1e-12 * full);
     }
-    IntervalWorkspace w(nx, nu);
-    Eigen::MatrixXd ad(nx, nx), bd(nx, nu), ad_ref(nx, nx), bd_ref(nx, nu);
-    const double hs = 0.05;
-    ASSERT_TRUE(rk4JacobiansOfLinear(a, b, hs, 1, w, ad_ref, bd_ref));
-    const double full = spectralRadiusBound(a, w, 0.0);
-    const Eigen::MatrixXd a2 = a * a;
-    const double b2 = std::sqrt(a2.cwiseAbs().colwise().sum().maxCoeff());
-    for (double enough : {1e9, 0.5 * (b2 + full), 0.0}) {
-      const double rho = rk4JacobiansOfLinearWithBound(a, b, hs, w, enough, ad, bd);
-      EXPECT_NEAR(rho, spectralRadiusBound(a, w, enough), 1e-12 * rho) << enough;
-      EXPECT_LT((ad - ad_ref).norm(), 1e-13 * ad_ref.norm()) << second_order;
-      EXPECT_LT((bd - bd_ref).norm(), 1e-13 * bd_ref.norm()) << second_order;
-    }
-    EXPECT_NEAR(rk4JacobiansOfLinearWithBound(a, b, hs, w, 0.0, ad, bd), full, 1e-12 * full);
-  }
   Eigen::MatrixXd a = Eigen::MatrixXd::Identity(2, 2), b = Eigen::MatrixXd::Ones(2, 1);
   a(0, 0) = std::numeric_limits<double>::infinity();
   IntervalWorkspace w(2, 1);

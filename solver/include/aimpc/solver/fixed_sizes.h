@@ -7,7 +7,7 @@
 //   (16, 6) the ballbot manipulator, with or without its environment model; (10, 3) the
 //   arm-less ballbot base; (8, 4) arm4.
 // Any other size runs the same code with Eigen::Dynamic; both give the same results to
-// rounding (tests/solver/riccati_test.cpp, interval_model_test.cpp run both).
+// rounding (tests/solver/riccati_test.cpp and interval_model_test.cpp check both).
 #pragma once
 
 #include <Eigen/Core>
