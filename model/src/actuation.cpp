@@ -1,6 +1,7 @@
 #include "aimpc/model/actuation.h"
 
 #include "aimpc/model/euler_zyx.h"
+#include "passes.h"
 
 namespace aimpc::model {
 
@@ -37,8 +38,12 @@ const Eigen::MatrixXd& actuationMatrix(const RobotModel& model, RobotData& data,
   return data.actuation;
 }
 
-void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef u,
-                    bool with_derivative) {
+namespace {
+
+// actuationForce; from_kinematics: the Euler terms from the cosines and sines kinematicsPass
+// left in data (the Euler dofs are hinges; otherwise from q).
+void actuationForceWith(const RobotModel& model, RobotData& data, ConstVectorRef q,
+                        ConstVectorRef u, bool with_derivative, bool from_kinematics) {
   Eigen::VectorXd& f = data.actuation_force;
   f.setZero();
   Eigen::Vector3d g = Eigen::Vector3d::Zero();
@@ -51,8 +56,21 @@ void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, 
       g += (w.ball_radius / w.wheel_radius) * model.wheelAxes().col(in.index) * u[k];
   }
   EulerZyxTerms t;
-  if (model.hasOmniwheels())
-    eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], with_derivative, t);
+  if (model.hasOmniwheels()) {
+    const int dofs[3] = {w.dof_yaw, w.dof_pitch, w.dof_roll};
+    bool hinges = from_kinematics;
+    for (int d : dofs)
+      hinges = hinges && model.dof(d).type == JointType::kRevolute;
+    if (hinges) {
+      const double c[3] = {data.joint_cos[dofs[0]], data.joint_cos[dofs[1]],
+                           data.joint_cos[dofs[2]]};
+      const double s[3] = {data.joint_sin[dofs[0]], data.joint_sin[dofs[1]],
+                           data.joint_sin[dofs[2]]};
+      eulerZyxTermsFromCosSin(c, s, with_derivative, t);
+    } else {
+      eulerZyxTerms(q[w.dof_yaw], q[w.dof_pitch], q[w.dof_roll], with_derivative, t);
+    }
+  }
   if (with_derivative) {
     data.dactuation_dq.setZero();
     fillActuationMatrix(model, t, data.actuation);  // linearizations need S^T(q) too
@@ -78,5 +96,19 @@ void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, 
     data.dactuation_dq(w.dof_roll, col) -= deg[2];
   }
 }
+
+}  // namespace
+
+void actuationForce(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef u,
+                    bool with_derivative) {
+  actuationForceWith(model, data, q, u, with_derivative, false);
+}
+
+namespace detail {
+void actuationForceAfterKinematics(const RobotModel& model, RobotData& data, ConstVectorRef q,
+                                   ConstVectorRef u, bool with_derivative) {
+  actuationForceWith(model, data, q, u, with_derivative, true);
+}
+}  // namespace detail
 
 }  // namespace aimpc::model

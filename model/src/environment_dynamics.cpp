@@ -5,8 +5,8 @@
 
 #include "aimpc/model/actuation.h"
 #include "aimpc/model/all_finite.h"
-#include "aimpc/model/frame_kinematics.h"
 #include "aimpc/model/dense_cholesky.h"
+#include "aimpc/model/frame_kinematics.h"
 #include "passes.h"
 
 namespace aimpc::model {
@@ -68,7 +68,8 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
-  actuationForce(model, data, q, u, with_derivative);
+  detail::actuationForceAfterKinematics(model, data, q, u,
+                                        with_derivative);  // after biasAndMassMatrix
   data.qdd = data.actuation_force + data.external_force - data.bias;
   data.qdd.noalias() -= data.env_jacobian.transpose() * (e.virtual_force + data.env_guide_force);
   data.qdd -= lambda0 * data.env_j;

@@ -6,25 +6,29 @@
 namespace aimpc::model {
 namespace {
 
-Eigen::Matrix3d rotZ(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+Eigen::Matrix3d rotZ(double c, double s) {
   return (Eigen::Matrix3d() << c, -s, 0, s, c, 0, 0, 0, 1).finished();
 }
-Eigen::Matrix3d rotY(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+Eigen::Matrix3d rotY(double c, double s) {
   return (Eigen::Matrix3d() << c, 0, s, 0, 1, 0, -s, 0, c).finished();
 }
-Eigen::Matrix3d rotX(double a) {
-  const double c = std::cos(a), s = std::sin(a);
+Eigen::Matrix3d rotX(double c, double s) {
   return (Eigen::Matrix3d() << 1, 0, 0, 0, c, -s, 0, s, c).finished();
 }
 
 }  // namespace
 
 void eulerZyxTerms(double yaw, double pitch, double roll, bool with_derivatives, EulerZyxTerms& t) {
-  const Eigen::Matrix3d rz = rotZ(yaw), ry = rotY(pitch), rx = rotX(roll);
+  const double c[3] = {std::cos(yaw), std::cos(pitch), std::cos(roll)};
+  const double s[3] = {std::sin(yaw), std::sin(pitch), std::sin(roll)};
+  eulerZyxTermsFromCosSin(c, s, with_derivatives, t);
+}
+
+void eulerZyxTermsFromCosSin(const double c[3], const double s[3], bool with_derivatives,
+                             EulerZyxTerms& t) {
+  const Eigen::Matrix3d rz = rotZ(c[0], s[0]), ry = rotY(c[1], s[1]), rx = rotX(c[2], s[2]);
   t.rotation.noalias() = rz * ry * rx;
-  const double st = std::sin(pitch), ct = std::cos(pitch), sp = std::sin(roll), cp = std::cos(roll);
+  const double st = s[1], ct = c[1], sp = s[2], cp = c[2];
   t.rate_matrix << -st, 0, 1, ct * sp, cp, 0, ct * cp, -sp, 0;
   if (!with_derivatives) return;
   const Eigen::Matrix3d ez = (Eigen::Matrix3d() << 0, -1, 0, 1, 0, 0, 0, 0, 0).finished();
@@ -39,7 +43,8 @@ void eulerZyxTerms(double yaw, double pitch, double roll, bool with_derivatives,
 }
 
 Eigen::Matrix3d rotationFromEulerZyx(double yaw, double pitch, double roll) {
-  return rotZ(yaw) * rotY(pitch) * rotX(roll);
+  return rotZ(std::cos(yaw), std::sin(yaw)) * rotY(std::cos(pitch), std::sin(pitch)) *
+         rotX(std::cos(roll), std::sin(roll));
 }
 
 Eigen::Vector3d eulerZyxFromRotation(const Eigen::Matrix3d& r) {

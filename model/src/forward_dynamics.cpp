@@ -3,8 +3,8 @@
 #include <limits>
 
 #include "aimpc/model/actuation.h"
-#include "articulated_body.h"
 #include "aimpc/model/dense_cholesky.h"
+#include "articulated_body.h"
 #include "passes.h"
 
 namespace aimpc::model {
@@ -17,7 +17,7 @@ bool articulatedBodyForward(const RobotModel& model, RobotData& data, ConstVecto
                             ConstVectorRef v, ConstVectorRef u, bool with_derivative) {
   detail::kinematicsPass(model, data, q);
   detail::velocityPass(model, data, v);
-  actuationForce(model, data, q, u, with_derivative);
+  detail::actuationForceAfterKinematics(model, data, q, u, with_derivative);
   data.tau = data.actuation_force + data.external_force;
   return detail::articulatedBodyPass(model, data, v, data.tau);
 }

@@ -6,14 +6,14 @@
 namespace aimpc::model::detail {
 namespace {
 
-// out = r0 * Rot(axis, angle); a coordinate axis k (0, 1, 2) takes a 12-multiply shortcut.
+// out = r0 * Rot(axis, angle), c = cos(angle), s = sin(angle); a coordinate axis k (0, 1, 2)
+// takes a 12-multiply shortcut.
 void rotateAboutAxis(const Eigen::Matrix3d& r0, const Eigen::Vector3d& axis, int k, double angle,
-                     Eigen::Matrix3d& out) {
+                     double c, double s, Eigen::Matrix3d& out) {
   if (k < 0) {
     out.noalias() = r0 * Eigen::AngleAxisd(angle, axis).toRotationMatrix();
     return;
   }
-  const double c = std::cos(angle), s = std::sin(angle);
   // Rotation about e_k mixes columns k+1 and k+2 (cyclic): e1' = c e1 + s e2, e2' = -s e1 + c e2.
   const int i = (k + 1) % 3, j = (k + 2) % 3;
   out.col(k) = r0.col(k);
@@ -51,11 +51,15 @@ void kinematicsPass(const RobotModel& model, RobotData& data, ConstVectorRef q) 
                                                         : Eigen::Vector3d(r0 * d.axis);
     Vector6d& s = data.motion_subspace[i];
     if (d.type == JointType::kRevolute) {
-      rotateAboutAxis(r0, d.axis, t.coordinate_axis, q[i], data.rotation[i]);
+      const double c = std::cos(q[i]), sn = std::sin(q[i]);
+      data.joint_cos[i] = c;
+      data.joint_sin[i] = sn;
+      rotateAboutAxis(r0, d.axis, t.coordinate_axis, q[i], c, sn, data.rotation[i]);
       s.head<3>() = axis;
       s.tail<3>() = origin.cross(axis);
     } else {
       data.rotation[i] = r0;
+      data.joint_cos[i] = data.joint_sin[i] = 0.0;
       origin += axis * q[i];
       s.head<3>().setZero();
       s.tail<3>() = axis;

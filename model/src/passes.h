@@ -18,6 +18,10 @@ void velocityPass(const RobotModel& model, RobotData& data, ConstVectorRef v);
 // root acceleration. Requires kinematicsPass, and velocityPass(v) when v is given.
 void accelerationPass(const RobotModel& model, RobotData& data, const ConstVectorRef* v,
                       const ConstVectorRef* a, bool with_gravity);
+// actuationForce (actuation.h) right after kinematicsPass(q): the base's Euler terms from the
+// cosines and sines the pass stored (data.joint_cos, joint_sin), the same values bit for bit.
+void actuationForceAfterKinematics(const RobotModel& model, RobotData& data, ConstVectorRef q,
+                                   ConstVectorRef u, bool with_derivative);
 // Subtree inertias (and, when with_rates, subtree momenta and inertia rates).
 void compositePass(const RobotModel& model, RobotData& data, bool with_rates);
 // Kinematics and velocities, n(q, v) into data.bias and M(q) into data.mass_matrix: the start of

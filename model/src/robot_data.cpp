@@ -7,6 +7,8 @@ RobotData::RobotData(const RobotModel& model)
       position(model.nv(), Eigen::Vector3d::Zero()),
       motion_subspace(model.nv(), Vector6d::Zero()),
       inertia(model.nv()),
+      joint_cos(Eigen::VectorXd::Zero(model.nv())),
+      joint_sin(Eigen::VectorXd::Zero(model.nv())),
       velocity(model.nv(), Vector6d::Zero()),
       momentum(model.nv(), Vector6d::Zero()),
       acceleration(model.nv(), Vector6d::Zero()),

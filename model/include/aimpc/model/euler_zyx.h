@@ -19,6 +19,10 @@ struct EulerZyxTerms {
 // Fills rotation and rate_matrix, and the derivatives when with_derivatives.
 void eulerZyxTerms(double yaw, double pitch, double roll, bool with_derivatives,
                    EulerZyxTerms& out);
+// The same from the angles' cosines and sines (c[0], s[0]: yaw; [1] pitch; [2] roll), when
+// they are at hand (the kinematics' joint_cos, joint_sin).
+void eulerZyxTermsFromCosSin(const double c[3], const double s[3], bool with_derivatives,
+                             EulerZyxTerms& out);
 Eigen::Matrix3d rotationFromEulerZyx(double yaw, double pitch, double roll);
 // (yaw, pitch, roll) of a rotation matrix, pitch in [-pi/2, pi/2].
 Eigen::Vector3d eulerZyxFromRotation(const Eigen::Matrix3d& r);

@@ -19,6 +19,9 @@ struct RobotData {
   std::vector<Eigen::Vector3d> position;  // joint frame origin [m]
   std::vector<Vector6d> motion_subspace;  // s_i: unit joint motion (axis) at O
   std::vector<SpatialInertia> inertia;    // inertia attached to dof i, world frame at O
+  // cos q_i, sin q_i of the revolute dofs (0, 0 on slides): the actuation's Euler terms reuse
+  // them after the kinematics (actuation.h)
+  Eigen::VectorXd joint_cos, joint_sin;
   // --- velocities (forwardKinematics with v) ---
   std::vector<Vector6d> velocity;  // V_i [rad/s; m/s]
   std::vector<Vector6d> momentum;  // h_i = I_i V_i
