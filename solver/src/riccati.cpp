@@ -140,13 +140,22 @@ void RiccatiRecursion::forward(const std::vector<Eigen::MatrixXd>& a,
                                const std::vector<Eigen::VectorXd>& l,
                                const std::vector<Eigen::MatrixXd>& k,
                                std::vector<Eigen::VectorXd>& dx, std::vector<Eigen::VectorXd>& du) {
-  for (size_t i = 0; i < a.size(); ++i) {
-    du[i] = l[i];
-    du[i].noalias() += k[i] * dx[i];
-    dx[i + 1].noalias() = a[i] * dx[i];
-    dx[i + 1].noalias() += b[i] * du[i];
-    if (defects) dx[i + 1] += (*defects)[i];
-  }
+  if (a.empty()) return;
+  const int nx = static_cast<int>(a[0].rows()), nu = static_cast<int>(b[0].cols());
+  withFixedSizes(nx, nu, [&]<int NX, int NU>() {
+    using VecX = Eigen::Matrix<double, NX, 1>;
+    using VecU = Eigen::Matrix<double, NU, 1>;
+    for (size_t i = 0; i < a.size(); ++i) {
+      const Eigen::Map<const VecX> dxi(dx[i].data(), nx);
+      Eigen::Map<VecU> dui(du[i].data(), nu);
+      Eigen::Map<VecX> dxn(dx[i + 1].data(), nx);
+      dui = Eigen::Map<const VecU>(l[i].data(), nu);
+      dui.noalias() += Eigen::Map<const Eigen::Matrix<double, NU, NX>>(k[i].data(), nu, nx) * dxi;
+      dxn.noalias() = Eigen::Map<const Eigen::Matrix<double, NX, NX>>(a[i].data(), nx, nx) * dxi;
+      dxn.noalias() += Eigen::Map<const Eigen::Matrix<double, NX, NU>>(b[i].data(), nx, nu) * dui;
+      if (defects) dxn += Eigen::Map<const VecX>((*defects)[i].data(), nx);
+    }
+  });
 }
 
 }  // namespace aimpc::solver

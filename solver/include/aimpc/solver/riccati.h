@@ -54,7 +54,7 @@ class RiccatiRecursion {
             const ocp::QuadraticApproximation& q, const Eigen::VectorXd* defect, double mu,
             Eigen::VectorXd& l, Eigen::MatrixXd& k, bool& non_finite);
   double expected() const { return expected_; }
-  // dx (N + 1, dx[0] given) and du (N) of the step; defects as in backward().
+  // dx (N + 1, dx[0] given) and du (N) of the step, all sized already; defects as in backward().
   static void forward(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b,
                       const std::vector<Eigen::VectorXd>* defects,
                       const std::vector<Eigen::VectorXd>& l, const std::vector<Eigen::MatrixXd>& k,
