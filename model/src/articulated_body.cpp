@@ -5,6 +5,21 @@
 #include "passes.h"
 
 namespace aimpc::model::detail {
+namespace {
+
+// m x as two partial sums over three columns each: half the dependent chain of Eigen's
+// column-by-column accumulation, which the backward recursion waits on at every dof
+[[gnu::always_inline]] inline Vector6d product(const Matrix6d& m, const Vector6d& x) {
+  Vector6d a = m.col(0) * x[0];
+  Vector6d b = m.col(3) * x[3];
+  a.noalias() += m.col(1) * x[1];
+  b.noalias() += m.col(4) * x[4];
+  a.noalias() += m.col(2) * x[2];
+  b.noalias() += m.col(5) * x[5];
+  return a + b;
+}
+
+}  // namespace
 
 bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRef v,
                          ConstVectorRef tau) {
@@ -17,7 +32,7 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
     if (model.traits(i).has_inertia) {
       data.aba_inertia[i] = data.inertia[i].matrix();
       data.aba_force[i] = crossForce(data.velocity[i], data.momentum[i]);
-    } else {
+    } else if (!model.traits(i).children_start_sums) {
       data.aba_inertia[i].setZero();
       data.aba_force[i].setZero();
     }
@@ -28,7 +43,7 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
     const Vector6d& s = data.motion_subspace[i];
     const Matrix6d& ia = data.aba_inertia[i];
     Vector6d& u_vec = data.aba_u[i];
-    u_vec.noalias() = ia * s;
+    u_vec = product(ia, s);
     const double d = s.dot(u_vec) + model.dof(i).armature;
     if (!(d > 0.0)) {  // also rejects NaN
       data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -42,11 +57,18 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
     const int p = model.dof(i).parent;
     if (p >= 0) {
       Vector6d& pa = data.aba_force[p];
-      pa += data.aba_force[i] + u_vec * u;
-      pa.noalias() += ia * c;
       Matrix6d& ia_p = data.aba_inertia[p];
-      for (int j = 0; j < 6; ++j)
-        ia_p.col(j) += ia.col(j) - u_vec * (u_vec[j] * d_inv);
+      if (model.traits(i).starts_parent_sums) {  // the parent's own terms are zero
+        pa = data.aba_force[i] + u_vec * u;
+        pa += product(ia, c);
+        for (int j = 0; j < 6; ++j)
+          ia_p.col(j) = ia.col(j) - u_vec * (u_vec[j] * d_inv);
+      } else {
+        pa += data.aba_force[i] + u_vec * u;
+        pa += product(ia, c);
+        for (int j = 0; j < 6; ++j)
+          ia_p.col(j) += ia.col(j) - u_vec * (u_vec[j] * d_inv);
+      }
     }
     u_vec *= d_inv;
   }

@@ -54,6 +54,13 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
         t.coordinate_axis = a;
     traits_.push_back(t);
   }
+  for (int i = nv_ - 1; i >= 0; --i) {
+    const int p = d_.dofs[i].parent;
+    if (p >= 0 && !traits_[p].has_inertia && !traits_[p].children_start_sums) {
+      traits_[i].starts_parent_sums = true;
+      traits_[p].children_start_sums = true;
+    }
+  }
   ancestor_or_self_.assign(static_cast<size_t>(nv_) * nv_, 0);
   for (int i = 0; i < nv_; ++i)
     for (int k = i; k >= 0; k = d_.dofs[k].parent)

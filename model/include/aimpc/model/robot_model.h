@@ -88,6 +88,11 @@ struct DofTraits {
   bool identity_placement_rotation = false;  // placement_rotation == I
   bool zero_placement_translation = false;   // placement_translation == 0
   int coordinate_axis = -1;                  // 0, 1 or 2 when axis is that unit vector, else -1
+  // the articulated-body pass: this dof is the first child (the highest index) of a parent
+  // without inertia, whose sums it starts rather than adds to (the parent then has
+  // children_start_sums and is not zeroed first)
+  bool starts_parent_sums = false;
+  bool children_start_sums = false;
 };
 
 // The validated, immutable model. Construction throws std::invalid_argument naming the culprit
