@@ -157,7 +157,8 @@ std::string doorStatsJson(const BenchMpcOptions& o, solver::Algorithm algorithm,
       r.mpc_failures, r.succeeded(), r.max_tilt_deg, r.door_rmse_estimated_deg);
 }
 
-// Untimed updates of the configured solver on one thread before the timed runs (benchMpc).
+// Untimed updates of the configured solver (its configured threads) before the timed runs
+// (benchMpc).
 constexpr int kWarmupUpdates = 200;
 
 std::string threadsKey(int threads) {

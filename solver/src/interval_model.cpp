@@ -49,6 +49,9 @@ double rk4JacobiansOfLinearWithBoundSized(const Eigen::MatrixXd& a_c, const Eige
   using Stride = Eigen::OuterStride<>;
   constexpr int kNv = NX == Eigen::Dynamic ? NX : NX / 2;
   const Eigen::Index nx = a_c.rows(), nu = b_c.cols(), nv = nx / 2;
+  // the workspace is for (nx, nu): the maps below do not resize it
+  eigen_assert(w.p2.rows() == nx && w.p2.cols() == nx && w.psi.rows() == nx && w.p4.rows() == nx &&
+               w.phi_sub.rows() == nx && ad_ref.rows() == nx && bd_ref.cols() == nu);
   const Eigen::Map<const MatXX> a(a_c.data(), nx, nx);
   const Eigen::Map<const MatXU> b(b_c.data(), nx, nu);
   Eigen::Map<MatXX> p2(w.p2.data(), nx, nx), p3(w.psi.data(), nx, nx), p4(w.p4.data(), nx, nx),

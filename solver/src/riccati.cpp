@@ -28,7 +28,8 @@ RiccatiRecursion::RiccatiRecursion(int nx, int nu)
       })) {}
 
 void RiccatiRecursion::start(const ocp::QuadraticApproximation& qf) {
-  s_ = qf.dxx;
+  // symmetrized (exact for a symmetric Qf_xx): the fixed-size step reads S as symmetric
+  s_ = 0.5 * (qf.dxx + qf.dxx.transpose());
   sv_ = qf.dx;
   expected_ = 0.0;
 }
@@ -56,12 +57,12 @@ bool RiccatiRecursion::stepSized(const Eigen::MatrixXd& a, const Eigen::MatrixXd
   Eigen::Map<Eigen::Matrix<double, NX, NXU>> ab(ab_.data(), nx, nxu), sab(sab_.data(), nx, nxu);
   Eigen::Map<Eigen::Matrix<double, NXU, NXU>> h(h_.data(), nxu, nxu);
   Eigen::Map<Eigen::Matrix<double, NXU, 1>> g(g_.data(), nxu);
-  Eigen::Map<MatUX> qux(qux_.data(), nu, nx), km(k.data(), nu, nx);
+  Eigen::Map<MatUX> qux(qux_.data(), nu, nx);
   Eigen::Map<VecU> qu(qu_.data(), nu);
   non_finite = false;
   if (defect) sv.noalias() += s * Eigen::Map<const VecX>(defect->data(), nx);  // s' = s + S c
-  ab.leftCols(nx) = Eigen::Map<const MatXX>(a.data(), nx, nx);
-  ab.rightCols(nu) = Eigen::Map<const Eigen::Matrix<double, NX, NU>>(b.data(), nx, nu);
+  ab.template leftCols<NX>(nx) = Eigen::Map<const MatXX>(a.data(), nx, nx);
+  ab.template rightCols<NU>(nu) = Eigen::Map<const Eigen::Matrix<double, NX, NU>>(b.data(), nx, nu);
   smallProduct(sab, 1.0, s, ab);
   // H = [A B]^T S [A B] = [A^T S A, A^T S B; B^T S A, B^T S B]: symmetric, so with fixed sizes
   // the dot products of its lower triangle
@@ -73,8 +74,8 @@ bool RiccatiRecursion::stepSized(const Eigen::MatrixXd& a, const Eigen::MatrixXd
     h.noalias() = ab.transpose() * sab;
   }
   g.noalias() = ab.transpose() * sv;  // [A^T s'; B^T s']
-  qu = Eigen::Map<const VecU>(q.du.data(), nu) + g.tail(nu);
-  qux = Eigen::Map<const MatUX>(q.dux.data(), nu, nx) + h.bottomLeftCorner(nu, nx);
+  qu = Eigen::Map<const VecU>(q.du.data(), nu) + g.template segment<NU>(nx, nu);
+  qux = Eigen::Map<const MatUX>(q.dux.data(), nu, nx) + h.template bottomLeftCorner<NU, NX>(nu, nx);
   quu_ = q.duu + h_.bottomRightCorner(nu_, nu_);
   quu_.diagonal().array() += mu;
   if (!model::choleskyFactor(quu_, quu_factor_, quu_inv_diag_)) {
@@ -85,11 +86,12 @@ bool RiccatiRecursion::stepSized(const Eigen::MatrixXd& a, const Eigen::MatrixXd
   lk_.rightCols(nx_) = -qux_;
   model::choleskySolveInPlace(quu_factor_, quu_inv_diag_, lk_);  // [l K] = -Quu^-1 [Qu Qux]
   l = lk_.col(0);
-  k = lk_.rightCols(nx_);
+  k = lk_.rightCols(nx_);  // (resizes l, k when the caller's are not nu, nu x nx yet)
+  const Eigen::Map<const MatUX> km(k.data(), nu, nx);
   expected_ += l.dot(qu_);
-  sv = Eigen::Map<const VecX>(q.dx.data(), nx) + g.head(nx);
+  sv = Eigen::Map<const VecX>(q.dx.data(), nx) + g.template head<NX>(nx);
   sv.noalias() += km.transpose() * qu;
-  s = Eigen::Map<const MatXX>(q.dxx.data(), nx, nx) + h.topLeftCorner(nx, nx);
+  s = Eigen::Map<const MatXX>(q.dxx.data(), nx, nx) + h.template topLeftCorner<NX, NX>(nx, nx);
   smallProductAdd(s, qux.transpose(), km);
   for (Eigen::Index j = 0; j < nx; ++j)  // symmetrized in place: no temporary
     for (Eigen::Index i = j + 1; i < nx; ++i)

@@ -56,6 +56,39 @@ TEST(ForwardDynamics, ArticulatedBodyQddIsTheDerivativesQddBitForBit) {
   }
 }
 
+// Dofs without inertia inside the tree (their first child starts their articulated sums, the
+// others add to them; DofTraits::starts_parent_sums), several children among them: the
+// inverse-dynamics identity holds, and the derivatives' qdd is the pass's bit for bit.
+TEST(ForwardDynamics, MasslessInnerDofsWithSeveralChildren) {
+  int massless_with_children = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    RobotDescription desc = randomRobot(seed, 7, seed % 2 == 0);
+    std::vector<int> children(desc.dofs.size(), 0);
+    for (const DofDescription& d : desc.dofs)
+      if (d.parent >= 0) ++children[d.parent];
+    std::mt19937 rng(77 * seed);
+    const size_t first = seed % 2 == 0 ? 5 : 0;  // the ballbot's own dofs keep their masses
+    for (size_t i = first; i < desc.dofs.size(); ++i)
+      if (children[i] > 0 && rng() % 2 == 0) {
+        desc.dofs[i].mass = 0.0;
+        desc.dofs[i].inertia_com.setZero();
+        if (children[i] > 1) ++massless_with_children;
+      }
+    const RobotModel model(desc);
+    RobotData fd(model), fdd(model), scratch(model);
+    for (unsigned k = 0; k < 3; ++k) {
+      const Sample s = sample(model, 100 * seed + k);
+      ASSERT_TRUE(forwardDynamics(model, fd, s.q, s.v, s.u)) << seed;
+      const Eigen::VectorXd tau = inverseDynamics(model, scratch, s.q, s.v, fd.qdd);
+      actuationForce(model, scratch, s.q, s.u, false);
+      EXPECT_LT((tau - scratch.actuation_force).norm(), 1e-8 * (1.0 + tau.norm())) << seed;
+      ASSERT_TRUE(forwardDynamicsDerivatives(model, fdd, s.q, s.v, s.u));
+      EXPECT_EQ(fd.qdd, fdd.qdd) << seed;
+    }
+  }
+  EXPECT_GE(massless_with_children, 5);  // the case this test is for does occur
+}
+
 // A massless, armature-free leaf joint makes M singular: an articulated pivot D_i = 0.
 TEST(ForwardDynamics, SingularMassMatrixFailsWithNonFiniteQdd) {
   RobotDescription desc = randomRobot(4, 3, false);

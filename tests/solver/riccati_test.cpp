@@ -139,6 +139,37 @@ TEST_P(RiccatiSizes, MatchesTheDenseKktSolutionWithDefects) {
   EXPECT_LT(expected, 0.0);
 }
 
+// Qf_xx enters through its symmetric part (the fixed-size steps read S as symmetric), and the
+// gains need not be sized beforehand: a pass with Qf_xx + an antisymmetric part and empty l, K
+// gives the gains of Qf_xx itself.
+TEST_P(RiccatiSizes, TerminalHessianEntersSymmetrizedAndGainsAreSized) {
+  const auto [nx, nu] = GetParam();
+  const int n = 3;
+  const LqProblem p = randomProblem(nx, nu, n, 11u + nx);
+  LqProblem skewed = p;
+  const Eigen::MatrixXd r = Eigen::MatrixXd::Random(nx, nx);
+  skewed.qf.dxx += r - r.transpose();
+  RiccatiRecursion riccati(nx, nu);
+  Gains g(nx, nu, n);
+  std::vector<Eigen::VectorXd> l(n);
+  std::vector<Eigen::MatrixXd> k(n);
+  double mu = 0.0, expected = 0.0, expected_skewed = 0.0;
+  const Regularization reg{0.0, 1e8, 10.0};
+  ASSERT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, &p.c, reg, mu, g.l, g.k, expected),
+            RiccatiOutcome::kOk);
+  mu = 0.0;
+  ASSERT_EQ(riccati.backward(skewed.a, skewed.b, skewed.q, skewed.qf, &skewed.c, reg, mu, l, k,
+                             expected_skewed),
+            RiccatiOutcome::kOk);
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(k[i].rows(), nu);
+    ASSERT_EQ(k[i].cols(), nx);
+    EXPECT_LT((k[i] - g.k[i]).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + g.k[i].norm())) << i;
+    EXPECT_LT((l[i] - g.l[i]).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + g.l[i].norm())) << i;
+  }
+  EXPECT_NEAR(expected_skewed, expected, 1e-12 * std::abs(expected));
+}
+
 // Q_uu indefinite at the last stage: mu grows by the factor until the pass goes through, then
 // shrinks once; beyond max the outcome says so.
 TEST(Riccati, RaisesTheRegularizationUntilQuuIsPositiveDefinite) {

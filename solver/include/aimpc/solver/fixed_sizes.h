@@ -2,12 +2,13 @@
 // Jacobians of a linear system, interval_model.h). At nx = 10-16 Eigen's dynamic-size products
 // go through its blocked gemm, whose packing costs more than the arithmetic; with the sizes
 // known at compile time the same code becomes unrolled vector products (the Riccati pass of the
-// arm-less base 43 -> 26 us, measured with aimpc_kernels_benchmark). The shipped robots' sizes
+// arm-less base 44 -> 26 us, measured with aimpc_kernels_benchmark). The shipped robots' sizes
 // (nx states, nu inputs) get kernels of their own:
 //   (16, 6) the ballbot manipulator, with or without its environment model; (10, 3) the
 //   arm-less ballbot base; (8, 4) arm4.
-// Any other size runs the same code with Eigen::Dynamic; both give the same results to
-// rounding (tests/solver/riccati_test.cpp and interval_model_test.cpp check both).
+// Any other size runs the same templates with Eigen::Dynamic (where a fixed size takes another
+// branch, e.g. the Riccati step's H from its lower triangle, the results agree to rounding;
+// tests/solver/riccati_test.cpp and interval_model_test.cpp check both).
 #pragma once
 
 #include <Eigen/Core>
