@@ -43,23 +43,49 @@ bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstV
   const ConstVectorRef qdd(data.qdd);
   detail::accelerationPass(model, data, &v, &qdd, true);
   detail::inverseDynamicsDerivativePairs(model, data);
-  const int nv = model.nv(), nu = model.nu();
-  data.rhs.leftCols(nv) = data.dactuation_dq - data.dtau_dq;
-  data.rhs.middleCols(nv, nv) = -data.dtau_dv;
-  data.rhs.rightCols(nu) = data.actuation;
+  const int nv = model.nv(), nu = model.nu(), m = 2 * nv + nu;
+  // rhs = [dS^Tu/dq - dtau/dq, -dtau/dv, S^T] row by row (rhs row-major, the rest column-major:
+  // plain loops, Eigen's strided block assignment cost more than the solve)
+  double* rhs = data.rhs.data();
+  for (int c = 0; c < nv; ++c) {
+    const double* dact = data.dactuation_dq.data() + c * nv;
+    const double* dq = data.dtau_dq.data() + c * nv;
+    const double* dv = data.dtau_dv.data() + c * nv;
+    for (int r = 0; r < nv; ++r) {
+      rhs[r * m + c] = dact[r] - dq[r];
+      rhs[r * m + nv + c] = -dv[r];
+    }
+  }
+  for (int k = 0; k < nu; ++k) {
+    const double* st = data.actuation.data() + k * nv;
+    for (int r = 0; r < nv; ++r)
+      rhs[r * m + 2 * nv + k] = st[r];
+  }
   choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.rhs);
   return true;
 }
 
 void assembleStateSpaceJacobians(const RobotData& data, Eigen::Ref<Eigen::MatrixXd> a,
                                  Eigen::Ref<Eigen::MatrixXd> b) {
-  const int nv = static_cast<int>(data.qdd.size());
-  a.topLeftCorner(nv, nv).setZero();
-  a.topRightCorner(nv, nv).setIdentity();
-  a.bottomLeftCorner(nv, nv) = data.dqdd_dq();
-  a.bottomRightCorner(nv, nv) = data.dqdd_dv();
-  b.topRows(nv).setZero();
-  b.bottomRows(nv) = data.dqdd_du();
+  // plain loops over the row-major rhs and the column-major a, b: Eigen's assignment between
+  // the two layouts went coefficient by coefficient through its block index arithmetic
+  const int nv = static_cast<int>(data.qdd.size()), nx = 2 * nv;
+  const int nu = static_cast<int>(data.rhs.cols()) - nx, m = nx + nu;
+  const double* rhs = data.rhs.data();
+  for (int c = 0; c < nx; ++c) {
+    double* col = a.data() + c * a.outerStride();
+    for (int r = 0; r < nv; ++r)
+      col[r] = c == nv + r ? 1.0 : 0.0;
+    for (int r = 0; r < nv; ++r)
+      col[nv + r] = rhs[r * m + c];
+  }
+  for (int k = 0; k < nu; ++k) {
+    double* col = b.data() + k * b.outerStride();
+    for (int r = 0; r < nv; ++r)
+      col[r] = 0.0;
+    for (int r = 0; r < nv; ++r)
+      col[nv + r] = rhs[r * m + nx + k];
+  }
 }
 
 bool stateSpaceJacobians(const RobotModel& model, RobotData& data, ConstVectorRef x,
