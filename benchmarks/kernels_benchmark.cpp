@@ -2,7 +2,8 @@
 // robot:0 the manipulator (planning/ballbot.xml: 16 states, 6 inputs; `aimpc bench mpc`) and
 // robot:1 the arm-less base (planning/ballbot_base.xml: 10 states, 3 inputs;
 // `--problem ballbot-base`): forward dynamics (the rollouts' RK4 stages), its derivatives (the
-// interval models'), one interval model per linearization scheme, the cost quadratization of the
+// interval models'), both with the environment model too (manipulator only), one interval model
+// per linearization scheme, the cost quadratization of the
 // robot problem and the Riccati recursion over the shipped 40-interval grid. States are seeded
 // random (the same every run). `aimpc bench mpc` times the whole update in closed loop; this says
 // where its time goes.
@@ -13,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "aimpc/model/environment_dynamics.h"
 #include "aimpc/model/forward_dynamics.h"
 #include "aimpc/ocp/robot_dynamics.h"
 #include "aimpc/ocp/robot_problem.h"
@@ -71,6 +73,45 @@ void forwardDynamicsDerivatives(benchmark::State& state) {
   }
 }
 BENCHMARK(forwardDynamicsDerivatives)->ArgName("robot")->DenseRange(0, 1);
+
+// The manipulator's forward dynamics with the robot-environment model of eq. 8 at the grasp
+// (`--problem ballbot-environment`'s load: 2 kg, 13 N s/m, -2 N along world x), and its
+// derivatives (A, B): the mass-matrix form, not the articulated-body pass.
+model::EnvironmentParameters benchEnvironment(const model::RobotModel& robot) {
+  model::EnvironmentParameters e;
+  e.frame = robot.frameIndex("grasp");
+  e.mass = 2.0;
+  e.damping = 13.0;
+  e.static_force = -2.0;
+  e.direction = Eigen::Vector3d::UnitX();
+  return e;
+}
+
+void environmentForwardDynamics(benchmark::State& state) {
+  Ballbot& b = ballbot(state);
+  model::RobotData data(b.robot);
+  const model::EnvironmentParameters e = benchEnvironment(b.robot);
+  const int nv = b.robot.nv();
+  for (auto _ : state) {
+    model::environmentForwardDynamics(b.robot, data, e, b.x.head(nv), b.x.tail(nv), b.u);
+    benchmark::DoNotOptimize(data.qdd.data());
+  }
+}
+BENCHMARK(environmentForwardDynamics)->ArgName("robot")->Arg(0);
+
+void environmentForwardDynamicsDerivatives(benchmark::State& state) {
+  Ballbot& b = ballbot(state);
+  model::RobotData data(b.robot);
+  const model::EnvironmentParameters e = benchEnvironment(b.robot);
+  const int nv = b.robot.nv();
+  Eigen::MatrixXd a(b.robot.nx(), b.robot.nx()), bm(b.robot.nx(), b.robot.nu());
+  for (auto _ : state) {
+    model::environmentForwardDynamicsDerivatives(b.robot, data, e, b.x.head(nv), b.x.tail(nv), b.u);
+    model::assembleStateSpaceJacobians(data, a, bm);
+    benchmark::DoNotOptimize(a.data());
+  }
+}
+BENCHMARK(environmentForwardDynamicsDerivatives)->ArgName("robot")->Arg(0);
 
 // One interval of 0.03 s with range(2) RK4 substeps; range(1) the solver::Linearization.
 void intervalModel(benchmark::State& state) {
