@@ -25,6 +25,12 @@ IntervalWorkspace::IntervalWorkspace(int nx, int nu)
 
 namespace {
 
+// |P|_1^(1/power) for P = A^power: Gelfand's bound on the spectral radius of A.
+template <class P>
+double gelfandBound(const P& p, double power) {
+  return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
+}
+
 // out = s A m, using A = [0 I; A_vq A_vv] when second_order (the top rows are m's bottom rows).
 // Any Eigen matrices or maps: compile-time sizes take unrolled products (fixed_sizes.h).
 template <class A, class M, class Out>
@@ -59,18 +65,15 @@ double rk4JacobiansOfLinearWithBoundSized(const Eigen::MatrixXd& a_c, const Eige
   Eigen::Map<MatXX, 0, Stride> ad(ad_ref.data(), nx, nx, Stride(ad_ref.outerStride()));
   Eigen::Map<MatXU, 0, Stride> bd(bd_ref.data(), nx, nu, Stride(bd_ref.outerStride()));
   const bool second_order = isSecondOrder(a_c) && (b_c.topRows(nv).array() == 0.0).all();
-  const auto norm = [](const auto& p, double power) {
-    return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
-  };
   // powers of A: A^2, A^3, A^4; the bound from A^2, A^4 and, if needed, A^8
   scaledJacobianProduct(1.0, a, a, second_order, p2);
   scaledJacobianProduct(1.0, a, p2, second_order, p3);
   scaledJacobianProduct(1.0, a, p3, second_order, p4);
-  double rho = norm(p2, 2.0);
-  if (rho > enough) rho = norm(p4, 4.0);
+  double rho = gelfandBound(p2, 2.0);
+  if (rho > enough) rho = gelfandBound(p4, 4.0);
   if (rho > enough) {
     smallProduct(psi, 1.0, p4, p4);
-    rho = norm(psi, 8.0);
+    rho = gelfandBound(psi, 8.0);
   }
   // Phi = I + X + X^2/2 + X^3/6 + X^4/24 and Psi = I + X/2 + X^2/6 + X^3/24 (X = hs A);
   // Gamma = hs Psi B
@@ -91,17 +94,14 @@ double rk4JacobiansOfLinearWithBoundSized(const Eigen::MatrixXd& a_c, const Eige
 
 double spectralRadiusBound(const Eigen::MatrixXd& a, IntervalWorkspace& w, double enough) {
   // |A^2k|^(1/2k) <= |A^k|^(1/k) (a submultiplicative norm): each squaring can only tighten
-  const auto norm = [](const Eigen::MatrixXd& p, double power) {
-    return std::pow(p.cwiseAbs().colwise().sum().maxCoeff(), 1.0 / power);
-  };
   scaledJacobianProduct(1.0, a, a, isSecondOrder(a), w.p2);
-  double bound = norm(w.p2, 2.0);
+  double bound = gelfandBound(w.p2, 2.0);
   if (bound <= enough) return bound;
   w.p4.noalias() = w.p2 * w.p2;
-  bound = norm(w.p4, 4.0);
+  bound = gelfandBound(w.p4, 4.0);
   if (bound <= enough) return bound;
   w.p2.noalias() = w.p4 * w.p4;  // A^8
-  return norm(w.p2, 8.0);
+  return gelfandBound(w.p2, 8.0);
 }
 
 bool isSecondOrder(const Eigen::MatrixXd& a) {

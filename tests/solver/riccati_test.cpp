@@ -181,9 +181,9 @@ TEST(Riccati, RaisesTheRegularizationUntilQuuIsPositiveDefinite) {
   RiccatiRecursion riccati(16, 6);
   Gains g(16, 6, 3);
   double mu = 1e-6, expected = 0.0;
-  ASSERT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, g.l,
-                             g.k, expected),
-            RiccatiOutcome::kOk);
+  ASSERT_EQ(
+      riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{}, mu, g.l, g.k, expected),
+      RiccatiOutcome::kOk);
   EXPECT_DOUBLE_EQ(mu, 10.0 / 10.0);  // 1e-6 -> ... -> 10 (first > 2), then / 10
   mu = 1e-6;
   EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1.0, 10.0}, mu, g.l,
@@ -199,9 +199,9 @@ TEST(Riccati, NonFiniteQuuIsNonFiniteNotARegularizationFailure) {
   RiccatiRecursion riccati(10, 3);
   Gains g(10, 3, 4);
   double mu = 1e-6, expected = 0.0;
-  EXPECT_EQ(riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{1e-8, 1e8, 10.0}, mu, g.l,
-                             g.k, expected),
-            RiccatiOutcome::kNonFinite);
+  EXPECT_EQ(
+      riccati.backward(p.a, p.b, p.q, p.qf, nullptr, Regularization{}, mu, g.l, g.k, expected),
+      RiccatiOutcome::kNonFinite);
   EXPECT_EQ(mu, 1e-6);
 }
 
@@ -211,8 +211,7 @@ TEST(Riccati, StepByStepIsTheBackwardPass) {
   RiccatiRecursion whole(16, 6), steps(16, 6);
   Gains g(16, 6, 5), gs(16, 6, 5);
   double mu = 1e-6, expected = 0.0;
-  ASSERT_EQ(whole.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{1e-8, 1e8, 10.0}, mu, g.l, g.k,
-                           expected),
+  ASSERT_EQ(whole.backward(p.a, p.b, p.q, p.qf, &p.c, Regularization{}, mu, g.l, g.k, expected),
             RiccatiOutcome::kOk);
   steps.start(p.qf);
   for (int i = 4; i >= 0; --i) {

@@ -91,7 +91,6 @@ class WorkerPool {
 template <class Produce, class Consume>
 int WorkerPool::pipeline(int n, Produce& produce, Consume& consume) {
   if (n <= 0) return 0;
-  if (static_cast<int>(ready_.size()) < n) reservePipeline(n);
   if (threads_ == 1) {
     for (int k = n - 1; k >= 0; --k)
       produce(0, k);
@@ -102,6 +101,7 @@ int WorkerPool::pipeline(int n, Produce& produce, Consume& consume) {
     }
     return consumed;
   }
+  if (static_cast<int>(ready_.size()) < n) reservePipeline(n);  // the flags: threads only
   const long round = ++pipeline_round_;
   next_item_.store(n - 1, std::memory_order_relaxed);
   int consumed = 0;
