@@ -43,8 +43,12 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
     const Vector6d& s = data.motion_subspace[i];
     const Matrix6d& ia = data.aba_inertia[i];
     Vector6d& u_vec = data.aba_u[i];
-    u_vec = product(ia, s);
-    const double d = s.dot(u_vec) + model.dof(i).armature;
+    const int unit = model.traits(i).unit_subspace;  // s = e_unit: a column and an entry
+    if (unit >= 0)
+      u_vec = ia.col(unit);
+    else
+      u_vec = product(ia, s);
+    const double d = (unit >= 0 ? u_vec[unit] : s.dot(u_vec)) + model.dof(i).armature;
     if (!(d > 0.0)) {  // also rejects NaN
       data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
       return false;
@@ -52,7 +56,8 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
     const double d_inv = 1.0 / d;
     const Vector6d& c = data.aba_bias_acceleration[i];
     // qdd_i = (u_i - U_i . c_i) / D_i - (U_i / D_i) . A_parent: the part without A_parent now
-    const double u = (tau[i] - s.dot(data.aba_force[i]) - u_vec.dot(c)) * d_inv;
+    const double sf = unit >= 0 ? data.aba_force[i][unit] : s.dot(data.aba_force[i]);
+    const double u = (tau[i] - sf - u_vec.dot(c)) * d_inv;
     data.aba_torque[i] = u;
     const int p = model.dof(i).parent;
     if (p >= 0) {

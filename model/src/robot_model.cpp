@@ -52,6 +52,12 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
     for (int a = 0; a < 3; ++a)
       if (d.axis[a] == 1.0 && d.axis[(a + 1) % 3] == 0.0 && d.axis[(a + 2) % 3] == 0.0)
         t.coordinate_axis = a;
+    const bool r0_identity = t.identity_placement_rotation &&
+                             (d.parent < 0 || traits_[d.parent].identity_frame_rotation);
+    if (r0_identity && d.type == JointType::kPrismatic) {
+      t.identity_frame_rotation = true;
+      if (t.coordinate_axis >= 0) t.unit_subspace = 3 + t.coordinate_axis;
+    }
     traits_.push_back(t);
   }
   for (int i = nv_ - 1; i >= 0; --i) {

@@ -89,6 +89,44 @@ TEST(ForwardDynamics, MasslessInnerDofsWithSeveralChildren) {
   EXPECT_GE(massless_with_children, 5);  // the case this test is for does occur
 }
 
+// A prismatic dof along a coordinate axis of a frame with the world's orientation has s = e_k
+// at every q (DofTraits::unit_subspace): the articulated-body pass reads a column and an entry
+// instead of its products. The same robot with that dof's frame turned by 90 deg about z (and
+// its axis and child turned back; all exact in floating point) takes the general products on
+// the same s: qdd agrees bit for bit, and so do the derivatives' A, B.
+TEST(ForwardDynamics, UnitSubspaceShortcutGivesTheGeneralPassValues) {
+  RobotDescription unit = randomRobot(11, 4, true);  // ball_x, ball_y: prismatic at R = I
+  RobotDescription general = unit;
+  Eigen::Matrix3d rz;
+  rz << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  general.dofs[0].placement_rotation = rz;
+  general.dofs[0].axis = Eigen::Vector3d(0, -1, 0);  // rz (0, -1, 0) = (1, 0, 0)
+  general.dofs[1].placement_rotation = rz.transpose();
+  const RobotModel mu(unit), mg(general);
+  EXPECT_EQ(mu.traits(0).unit_subspace, 3);
+  EXPECT_EQ(mu.traits(1).unit_subspace, 4);
+  EXPECT_EQ(mg.traits(0).unit_subspace, -1);  // its frame is turned
+  EXPECT_EQ(mg.traits(1).unit_subspace, -1);  // under a turned frame
+  for (int i = 2; i < mu.nv(); ++i)
+    EXPECT_EQ(mu.traits(i).unit_subspace, -1) << i;  // revolute, or under a revolute
+  RobotData du(mu), dg(mg);
+  const int nx = mu.nx(), nu = mu.nu();
+  Eigen::MatrixXd au(nx, nx), bu(nx, nu), ag(nx, nx), bg(nx, nu);
+  for (unsigned k = 0; k < 5; ++k) {
+    const Sample s = sample(mu, 300 + k);
+    ASSERT_TRUE(forwardDynamics(mu, du, s.q, s.v, s.u));
+    ASSERT_TRUE(forwardDynamics(mg, dg, s.q, s.v, s.u));
+    ASSERT_EQ(du.motion_subspace[0], dg.motion_subspace[0]);  // the same s, two paths
+    EXPECT_EQ(du.qdd, dg.qdd) << k;
+    Eigen::VectorXd x(nx);
+    x << s.q, s.v;
+    ASSERT_TRUE(stateSpaceJacobians(mu, du, x, s.u, au, bu));
+    ASSERT_TRUE(stateSpaceJacobians(mg, dg, x, s.u, ag, bg));
+    EXPECT_EQ(au, ag) << k;
+    EXPECT_EQ(bu, bg) << k;
+  }
+}
+
 // A massless, armature-free leaf joint makes M singular: an articulated pivot D_i = 0.
 TEST(ForwardDynamics, SingularMassMatrixFailsWithNonFiniteQdd) {
   RobotDescription desc = randomRobot(4, 3, false);

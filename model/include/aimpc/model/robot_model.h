@@ -88,6 +88,13 @@ struct DofTraits {
   bool identity_placement_rotation = false;  // placement_rotation == I
   bool zero_placement_translation = false;   // placement_translation == 0
   int coordinate_axis = -1;                  // 0, 1 or 2 when axis is that unit vector, else -1
+  // the joint frame's world rotation R_WF is the identity at every q (a prismatic dof whose
+  // placement rotations back to the root are all the identity)
+  bool identity_frame_rotation = false;
+  // k in 3..5 when the motion subspace s_i is the unit vector e_k at every q (a prismatic dof
+  // along a coordinate axis of a frame with identity world rotation), else -1: the
+  // articulated-body pass then reads IA s = IA.col(k) and s . x = x[k] (the same values)
+  int unit_subspace = -1;
   // the articulated-body pass: this dof is the first child (the highest index) of a parent
   // without inertia, whose sums it starts rather than adds to (the parent then has
   // children_start_sums and is not zeroed first)
