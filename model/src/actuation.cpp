@@ -41,7 +41,7 @@ const Eigen::MatrixXd& actuationMatrix(const RobotModel& model, RobotData& data,
 namespace {
 
 // actuationForce; from_kinematics: the Euler terms from the cosines and sines kinematicsPass
-// left in data (the Euler dofs are hinges; otherwise from q).
+// left in data (RobotModel makes the Euler dofs revolute), otherwise from q.
 void actuationForceWith(const RobotModel& model, RobotData& data, ConstVectorRef q,
                         ConstVectorRef u, bool with_derivative, bool from_kinematics) {
   Eigen::VectorXd& f = data.actuation_force;
@@ -58,10 +58,7 @@ void actuationForceWith(const RobotModel& model, RobotData& data, ConstVectorRef
   EulerZyxTerms t;
   if (model.hasOmniwheels()) {
     const int dofs[3] = {w.dof_yaw, w.dof_pitch, w.dof_roll};
-    bool hinges = from_kinematics;
-    for (int d : dofs)
-      hinges = hinges && model.dof(d).type == JointType::kRevolute;
-    if (hinges) {
+    if (from_kinematics) {
       const double c[3] = {data.joint_cos[dofs[0]], data.joint_cos[dofs[1]],
                            data.joint_cos[dofs[2]]};
       const double s[3] = {data.joint_sin[dofs[0]], data.joint_sin[dofs[1]],

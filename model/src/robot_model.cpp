@@ -80,6 +80,13 @@ RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)
     const int idx[5] = {w.dof_x, w.dof_y, w.dof_yaw, w.dof_pitch, w.dof_roll};
     for (int k : idx)
       if (k < 0 || k >= nv_) fail("omniwheels: base dof index out of range");
+    // S^T(q) takes x, y as the ball's travel [m] and yaw, pitch, roll as ZYX Euler angles [rad]
+    for (int j = 0; j < 5; ++j) {
+      const JointType want = j < 2 ? JointType::kPrismatic : JointType::kRevolute;
+      if (d_.dofs[idx[j]].type != want)
+        fail("omniwheels: base dof '" + d_.dofs[idx[j]].name + "' must be " +
+             (j < 2 ? "prismatic (the ball's x, y)" : "revolute (the base's yaw, pitch, roll)"));
+    }
     if (!(w.ball_radius > 0.0) || !(w.wheel_radius > 0.0))
       fail("omniwheels: ball_radius and wheel_radius must be > 0");
     if (!std::isfinite(w.zenith)) fail("omniwheels: non-finite zenith");

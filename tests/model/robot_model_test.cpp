@@ -52,6 +52,16 @@ TEST(RobotModel, RejectsInputProblems) {
   expectRejected(d, "input 'wheel_0': wheel input without omniwheels");
 }
 
+// The omniwheel map S^T(q) reads the ball's x, y as travel and yaw, pitch, roll as angles.
+TEST(RobotModel, RejectsOmniwheelBaseDofsOfTheWrongType) {
+  RobotDescription d = testing::randomRobot(1, 2, true);
+  d.dofs[3].type = JointType::kPrismatic;
+  expectRejected(d, "omniwheels: base dof 'base_pitch' must be revolute");
+  d = testing::randomRobot(1, 2, true);
+  d.dofs[1].type = JointType::kRevolute;
+  expectRejected(d, "omniwheels: base dof 'ball_y' must be prismatic");
+}
+
 TEST(RobotModel, LooksUpNamesAndAncestry) {
   const RobotModel m(testing::randomRobot(2, 3, true));
   EXPECT_EQ(m.dofIndex("base_pitch"), 3);
