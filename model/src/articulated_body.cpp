@@ -22,7 +22,8 @@ namespace {
 }  // namespace
 
 bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRef v,
-                         ConstVectorRef tau) {
+                         ConstVectorRef tau, const BodyLoad* load) {
+  const int load_dof = load ? load->dof : -1;
   const int nv = model.nv();
   for (int i = 0; i < nv; ++i) {
     // V x (s v), not (V x s) v: the cross product's scalar stores are then not read back at once
@@ -40,6 +41,10 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
   // Backward, with Ia_i = IA_i - U_i U_i^T / D_i folded into the parent's sums (not stored):
   // pa_i = pA_i + IA_i c_i + U_i (u_i - U_i . c_i) / D_i.
   for (int i = nv - 1; i >= 0; --i) {
+    if (i == load_dof) {  // its children's sums are in: the load joins them
+      data.aba_inertia[i] += load->inertia;
+      data.aba_force[i] += load->force;
+    }
     const Vector6d& s = data.motion_subspace[i];
     const Matrix6d& ia = data.aba_inertia[i];
     Vector6d& u_vec = data.aba_u[i];

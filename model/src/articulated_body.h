@@ -14,10 +14,20 @@
 
 namespace aimpc::model::detail {
 
+// An inertia and a bias force attached to the body of one dof, both at the world origin: the
+// body then needs f = inertia A + force besides its own (A its spatial acceleration with the
+// root's -gravity, as every A of the pass). The environment of eq. 8 enters this way
+// (environment_dynamics.cpp).
+struct BodyLoad {
+  int dof = -1;  // -1: none
+  Matrix6d inertia = Matrix6d::Zero();
+  Vector6d force = Vector6d::Zero();
+};
+
 // Requires kinematicsPass(q) and velocityPass(v). tau: size nv [N m | N], the generalized
 // force S^T u + f_ext. Writes qdd [rad/s^2 | m/s^2] into data.qdd and the spatial accelerations
 // into data.acceleration. Returns false (qdd left non-finite) when some D_i is not positive.
 bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRef v,
-                         ConstVectorRef tau);
+                         ConstVectorRef tau, const BodyLoad* load = nullptr);
 
 }  // namespace aimpc::model::detail

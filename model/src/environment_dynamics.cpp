@@ -7,6 +7,7 @@
 #include "aimpc/model/all_finite.h"
 #include "aimpc/model/dense_cholesky.h"
 #include "aimpc/model/frame_kinematics.h"
+#include "articulated_body.h"
 #include "passes.h"
 
 namespace aimpc::model {
@@ -27,59 +28,88 @@ Eigen::Vector3d across(const EnvironmentParameters& e, const Eigen::Vector3d& f)
   return f - e.direction * e.direction.dot(f);
 }
 
-// Kinematics, bias, M, the frame terms, Mt = M + m j j^T, its factor and qdd.
+// qdd by the articulated-body pass with the environment as a load on the frame's body. At the
+// frame point p the robot supplies f = Lambda pddot + f_k, with the point mass
+// Lambda = m v v^T + m_g P (3 x 3) and f_k = f_ee + v (b xdot + k (x - x0) + f_s)
+// + P (d_g pdot + k_g (p - p_g)). With X = [-[p]x, I] (pdot = X V) and the pass's A (its root
+// accelerates by -g): pddot = X A + g + w x pdot, so the body's load is X^T Lambda X as inertia
+// and X^T (Lambda (g + w x pdot) + f_k) as force. Eq. 8's Mt = M + J^T Lambda J is then never
+// formed; the derivatives form it for their solve (with_derivative: also S^T(q), its
+// q-derivative, the subtree rates, Mt's factor and the frame's Jacobian J, j = J^T v).
 bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters& e,
            ConstVectorRef q, ConstVectorRef v, ConstVectorRef u, bool with_derivative) {
   if (!valid(model, e)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
-  detail::biasAndMassMatrix(model, data, q, v, with_derivative);
-  const FramePose pose = framePose(model, data, e.frame);
-  framePointJacobian(model, data, e.frame, pose.translation, data.env_jacobian);
-  data.env_j.noalias() = data.env_jacobian.transpose() * e.direction;
-  const Eigen::Vector3d bias_acceleration = frameBiasAcceleration(model, data, e.frame).linear;
-  const double c = e.direction.dot(bias_acceleration);
-  const double x = e.direction.dot(pose.translation), xdot = data.env_j.dot(v);
-  const double lambda0 =
-      e.mass * c + e.damping * xdot + e.stiffness * (x - e.equilibrium) + e.static_force;
-  // Mt into mass_matrix (dID/da of the augmented system): m j j^T + m_g (P J)^T (P J), and with
-  // P = I - v v^T, (P J)^T (P J) = J^T J - j j^T. Written out over the lower triangle: the 3-row
-  // products are too small for a matrix product to pay.
-  {
-    const int nv = model.nv();
-    const double* jp = data.env_jacobian.data();  // column-major 3 x nv
-    const double* jv = data.env_j.data();
-    const double outer = e.mass - e.guide_mass;
-    for (int c = 0; c < nv; ++c)
-      for (int r = c; r < nv; ++r) {
-        double add = outer * jv[r] * jv[c];
-        if (e.guide_mass > 0.0)
-          add += e.guide_mass * (jp[3 * r] * jp[3 * c] + jp[3 * r + 1] * jp[3 * c + 1] +
-                                 jp[3 * r + 2] * jp[3 * c + 2]);
-        data.mass_matrix(r, c) += add;
-        if (r != c) data.mass_matrix(c, r) += add;
-      }
+  detail::kinematicsPass(model, data, q);
+  detail::velocityPass(model, data, v);
+  detail::actuationForceAfterKinematics(model, data, q, u, with_derivative);
+  data.tau = data.actuation_force + data.external_force;
+  const Eigen::Vector3d p = framePose(model, data, e.frame).translation;
+  const int k = model.frame(e.frame).parent_dof;
+  const Eigen::Vector3d& dir = e.direction;
+  Eigen::Vector3d w = Eigen::Vector3d::Zero(), pdot = Eigen::Vector3d::Zero();
+  if (k >= 0) {
+    w = data.velocity[k].head<3>();
+    pdot = data.velocity[k].tail<3>() + w.cross(p);
   }
-  const Eigen::Vector3d pdot = data.env_jacobian * v;
-  data.env_guide_force = across(e, e.guide_mass * bias_acceleration + e.guide_damping * pdot +
-                                       e.guide_stiffness * (pose.translation - e.guide_anchor));
+  const double x = dir.dot(p), xdot = dir.dot(pdot);
+  Eigen::Matrix3d lambda_mass = (e.mass - e.guide_mass) * dir * dir.transpose();
+  lambda_mass.diagonal().array() += e.guide_mass;
+  const Eigen::Vector3d f_known =
+      e.virtual_force +
+      dir * (e.damping * xdot + e.stiffness * (x - e.equilibrium) + e.static_force) +
+      across(e, e.guide_damping * pdot + e.guide_stiffness * (p - e.guide_anchor));
+  const Eigen::Vector3d g = model.gravity();
+  detail::BodyLoad load;
+  load.dof = k;
+  if (k >= 0) {
+    const Eigen::Matrix3d px = skew(p), lpx = lambda_mass * px;  // Lambda [p]x
+    load.inertia.topLeftCorner<3, 3>().noalias() = -px * lpx;
+    load.inertia.topRightCorner<3, 3>().noalias() = px * lambda_mass;
+    load.inertia.bottomLeftCorner<3, 3>() = -lpx;
+    load.inertia.bottomRightCorner<3, 3>() = lambda_mass;
+    const Eigen::Vector3d f = lambda_mass * (g + w.cross(pdot)) + f_known;
+    load.force.head<3>() = p.cross(f);
+    load.force.tail<3>() = f;
+  }
+  if (!detail::articulatedBodyPass(model, data, v, data.tau, &load)) return false;
+  Eigen::Vector3d pddot = g + w.cross(pdot);
+  if (k >= 0) {
+    const Vector6d& a = data.acceleration[k];
+    pddot += a.tail<3>() + a.head<3>().cross(p);
+  }
+  data.env_lambda = e.mass * dir.dot(pddot) + e.damping * xdot + e.stiffness * (x - e.equilibrium) +
+                    e.static_force;
+  data.env_guide_force = across(
+      e, e.guide_mass * pddot + e.guide_damping * pdot + e.guide_stiffness * (p - e.guide_anchor));
+  if (!allFinite(data.qdd)) return false;
+  if (!with_derivative) return true;
+  // Mt = M + m j j^T + m_g (P J)^T (P J), with (P J)^T (P J) = J^T J - j j^T, over the lower
+  // triangle (the 3-row products are too small for a matrix product to pay), and its factor
+  detail::compositePass(model, data, true);
+  detail::massMatrixFromComposite(model, data);
+  framePointJacobian(model, data, e.frame, p, data.env_jacobian);
+  data.env_j.noalias() = data.env_jacobian.transpose() * dir;
+  const int nv = model.nv();
+  const double* jp = data.env_jacobian.data();  // column-major 3 x nv
+  const double* jv = data.env_j.data();
+  const double outer = e.mass - e.guide_mass;
+  for (int c = 0; c < nv; ++c)
+    for (int r = c; r < nv; ++r) {
+      double add = outer * jv[r] * jv[c];
+      if (e.guide_mass > 0.0)
+        add += e.guide_mass * (jp[3 * r] * jp[3 * c] + jp[3 * r + 1] * jp[3 * c + 1] +
+                               jp[3 * r + 2] * jp[3 * c + 2]);
+      data.mass_matrix(r, c) += add;
+      if (r != c) data.mass_matrix(c, r) += add;
+    }
   if (!choleskyFactor(data.mass_matrix, data.mass_factor, data.mass_factor_inv_diag)) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
-  detail::actuationForceAfterKinematics(model, data, q, u,
-                                        with_derivative);  // after biasAndMassMatrix
-  data.qdd = data.actuation_force + data.external_force - data.bias;
-  data.qdd.noalias() -= data.env_jacobian.transpose() * (e.virtual_force + data.env_guide_force);
-  data.qdd -= lambda0 * data.env_j;
-  choleskySolveInPlace(data.mass_factor, data.mass_factor_inv_diag, data.qdd);
-  data.env_lambda = lambda0 + e.mass * data.env_j.dot(data.qdd);
-  if (e.guide_mass > 0.0) {
-    const Eigen::Vector3d jqdd = data.env_jacobian * data.qdd;
-    data.env_guide_force += e.guide_mass * across(e, jqdd);  // m_g P J qdd
-  }
-  return allFinite(data.qdd);
+  return true;
 }
 
 }  // namespace

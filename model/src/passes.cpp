@@ -145,16 +145,6 @@ void compositePass(const RobotModel& model, RobotData& data, bool with_rates) {
   }
 }
 
-void biasAndMassMatrix(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
-                       bool with_rates) {
-  kinematicsPass(model, data, q);
-  velocityPass(model, data, v);
-  accelerationPass(model, data, &v, nullptr, true);
-  data.bias = data.tau;
-  compositePass(model, data, with_rates);
-  massMatrixFromComposite(model, data);
-}
-
 void massMatrixFromComposite(const RobotModel& model, RobotData& data) {
   const int nv = model.nv();
   Eigen::MatrixXd& m = data.mass_matrix;

@@ -24,11 +24,6 @@ void actuationForceAfterKinematics(const RobotModel& model, RobotData& data, Con
                                    ConstVectorRef u, bool with_derivative);
 // Subtree inertias (and, when with_rates, subtree momenta and inertia rates).
 void compositePass(const RobotModel& model, RobotData& data, bool with_rates);
-// Kinematics and velocities, n(q, v) into data.bias and M(q) into data.mass_matrix: the start of
-// the environment's forward dynamics (with_rates for its derivatives; the robot's own forward
-// dynamics is the articulated-body pass, articulated_body.h).
-void biasAndMassMatrix(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
-                       bool with_rates);
 // M(q) from the subtree inertias, armature included; I^c_i s_i into data.inertia_s (first, in a
 // loop of its own: the dot products then read it from memory, not from stores in flight).
 void massMatrixFromComposite(const RobotModel& model, RobotData& data);

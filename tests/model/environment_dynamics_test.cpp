@@ -91,7 +91,65 @@ TEST(EnvironmentDynamics, ZeroEnvironmentIsTheRobotAlone) {
   RobotData a(c.model), b(c.model);
   ASSERT_TRUE(environmentForwardDynamics(c.model, a, c.env, c.q, c.v, c.u));
   ASSERT_TRUE(forwardDynamics(c.model, b, c.q, c.v, c.u));
-  EXPECT_LT((a.qdd - b.qdd).norm(), 1e-12);
+  EXPECT_EQ(a.qdd, b.qdd);  // the same articulated-body pass with a zero load
+}
+
+// The derivatives start from the forward dynamics' pass: their qdd and lambda are its own bit for
+// bit (the one-thread SLQ rollout takes its states from the interval models' stages).
+TEST(EnvironmentDynamics, DerivativesTakeTheForwardDynamicsValuesBitForBit) {
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Case c = makeCase(seed);
+    RobotData f(c.model), d(c.model);
+    ASSERT_TRUE(environmentForwardDynamics(c.model, f, c.env, c.q, c.v, c.u));
+    ASSERT_TRUE(environmentForwardDynamicsDerivatives(c.model, d, c.env, c.q, c.v, c.u));
+    EXPECT_EQ(f.qdd, d.qdd) << seed;
+    EXPECT_EQ(f.env_lambda, d.env_lambda) << seed;
+    EXPECT_EQ(f.env_guide_force, d.env_guide_force) << seed;
+  }
+}
+
+// The environment's frame on a dof without inertia, inside the tree (its first child starts
+// that dof's articulated sums; the load joins them after): the augmented identity holds.
+TEST(EnvironmentDynamics, FrameOnADofWithoutInertia) {
+  RobotDescription desc = randomRobot(5, 4, true);
+  desc.dofs[5].mass = 0.0;  // the first arm dof: a child of the base, parent of the others
+  desc.dofs[5].inertia_com.setZero();
+  for (size_t i = 6; i < desc.dofs.size(); ++i)
+    desc.dofs[i].parent = 5;
+  desc.frames.push_back(
+      {"on_massless", 5, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1, 0.2, 0.3)});
+  Case c = makeCase(2);
+  c.model = RobotModel(desc);
+  c.env.frame = c.model.frameIndex("on_massless");
+  ASSERT_FALSE(c.model.traits(5).has_inertia);
+  ASSERT_TRUE(c.model.traits(5).children_start_sums);
+  c.q.resize(c.model.nv());
+  c.v.resize(c.model.nv());
+  c.u.resize(c.model.nu());
+  for (int i = 0; i < c.model.nv(); ++i)
+    c.q[i] = 0.1 * i - 0.3, c.v[i] = 0.2 * i - 0.5;
+  for (int k = 0; k < c.model.nu(); ++k)
+    c.u[k] = k - 2.0;
+  RobotData d(c.model), s(c.model);
+  ASSERT_TRUE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+  const int nv = c.model.nv();
+  forwardKinematics(c.model, s, c.q, c.v);
+  Eigen::MatrixXd jp(3, nv), jr(3, nv);
+  frameJacobians(c.model, s, c.env.frame, jp, jr);
+  const Eigen::Vector3d p = framePose(c.model, s, c.env.frame).translation;
+  const Eigen::Vector3d a_p = jp * d.qdd + frameBiasAcceleration(c.model, s, c.env.frame).linear;
+  const Eigen::Vector3d& dir = c.env.direction;
+  const double lambda = c.env.mass * dir.dot(a_p) + c.env.damping * dir.dot(jp * c.v) +
+                        c.env.stiffness * (dir.dot(p) - c.env.equilibrium) + c.env.static_force;
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - dir * dir.transpose();
+  const Eigen::Vector3d guide =
+      across * (c.env.guide_mass * a_p + c.env.guide_stiffness * (p - c.env.guide_anchor) +
+                c.env.guide_damping * jp * c.v);
+  Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
+  lhs += jp.transpose() * (c.env.virtual_force + lambda * dir + guide);
+  actuationForce(c.model, s, c.q, c.u, false);
+  EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9 * (1.0 + lhs.norm()));
+  EXPECT_NEAR(d.env_lambda, lambda, 1e-9);
 }
 
 TEST(EnvironmentDynamics, DerivativesMatchFiniteDifferences) {

@@ -52,7 +52,12 @@ void packEnvironmentParameters(const EnvironmentParameters& env, VectorRef out);
 void unpackEnvironmentParameters(ConstVectorRef in, EnvironmentParameters& env);
 
 // Forward dynamics into data.qdd; data.env_lambda receives the interaction force lambda [N].
-// Returns false when Mt is not positive definite or a parameter is invalid.
+// By the articulated-body pass (articulated_body.h) with the environment as a load on the
+// frame's body: the point mass Lambda = m v v^T + m_g P at p (the inertia X^T Lambda X, X =
+// [-[p]x, I]) and the forces f_ee, lambda's and f_g's other terms; Mt is not formed (0.67 us
+// against 0.97 us for M, Mt and its Cholesky factor, `aimpc_kernels_benchmark`). The
+// derivatives start from the same pass (their qdd is this one's bit for bit) and form Mt for
+// their solve. Returns false when Mt is not positive definite or a parameter is invalid.
 bool environmentForwardDynamics(const RobotModel& model, RobotData& data,
                                 const EnvironmentParameters& env, ConstVectorRef q,
                                 ConstVectorRef v, ConstVectorRef u);
