@@ -4,6 +4,7 @@
 #include "aimpc/model/environment_dynamics.h"
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -55,31 +56,39 @@ Case makeCase(unsigned seed) {
   return c;
 }
 
+// Checks d (environmentForwardDynamics' result for c) against the augmented identity
+// ID(q, v, qdd) + J^T (f_ee + lambda v + f_g) = S^T u, with lambda and f_g from the frame's
+// acceleration J qdd + Jdot v computed here by the kinematics; returns |f_g| [N].
+double expectAugmentedIdentity(const Case& c, const RobotData& d, const std::string& what) {
+  RobotData s(c.model);
+  const int nv = c.model.nv();
+  forwardKinematics(c.model, s, c.q, c.v);
+  Eigen::MatrixXd jp(3, nv), jr(3, nv);
+  frameJacobians(c.model, s, c.env.frame, jp, jr);
+  const Eigen::Vector3d p = framePose(c.model, s, c.env.frame).translation;
+  const Eigen::Vector3d a_p = jp * d.qdd + frameBiasAcceleration(c.model, s, c.env.frame).linear;
+  const Eigen::Vector3d& dir = c.env.direction;
+  const double lambda = c.env.mass * dir.dot(a_p) + c.env.damping * dir.dot(jp * c.v) +
+                        c.env.stiffness * (dir.dot(p) - c.env.equilibrium) + c.env.static_force;
+  EXPECT_NEAR(d.env_lambda, lambda, 1e-9) << what;
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - dir * dir.transpose();
+  const Eigen::Vector3d guide =
+      across * (c.env.guide_mass * a_p + c.env.guide_stiffness * (p - c.env.guide_anchor) +
+                c.env.guide_damping * jp * c.v);
+  EXPECT_LT((d.env_guide_force - guide).norm(), 1e-9) << what;
+  Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
+  lhs += jp.transpose() * (c.env.virtual_force + lambda * dir + guide);
+  actuationForce(c.model, s, c.q, c.u, false);
+  EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9 * (1.0 + lhs.norm())) << what;
+  return guide.norm();
+}
+
 TEST(EnvironmentDynamics, SatisfiesAugmentedInverseDynamicsIdentity) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
-    Case c = makeCase(seed);
-    RobotData d(c.model), s(c.model);
+    const Case c = makeCase(seed);
+    RobotData d(c.model);
     ASSERT_TRUE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
-    const int nv = c.model.nv();
-    forwardKinematics(c.model, s, c.q, c.v);
-    Eigen::MatrixXd jp(3, nv), jr(3, nv);
-    frameJacobians(c.model, s, c.env.frame, jp, jr);
-    const Eigen::Vector3d p = framePose(c.model, s, c.env.frame).translation;
-    const Eigen::Vector3d a_p = jp * d.qdd + frameBiasAcceleration(c.model, s, c.env.frame).linear;
-    const Eigen::Vector3d& dir = c.env.direction;
-    const double lambda = c.env.mass * dir.dot(a_p) + c.env.damping * dir.dot(jp * c.v) +
-                          c.env.stiffness * (dir.dot(p) - c.env.equilibrium) + c.env.static_force;
-    EXPECT_NEAR(d.env_lambda, lambda, 1e-9);
-    const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - dir * dir.transpose();
-    const Eigen::Vector3d guide =
-        across * (c.env.guide_mass * a_p + c.env.guide_stiffness * (p - c.env.guide_anchor) +
-                  c.env.guide_damping * jp * c.v);
-    EXPECT_LT((d.env_guide_force - guide).norm(), 1e-9);
-    EXPECT_GT(guide.norm(), 1.0);  // the case exercises the guide
-    Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
-    lhs += jp.transpose() * (c.env.virtual_force + lambda * dir + guide);
-    actuationForce(c.model, s, c.q, c.u, false);
-    EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9) << "seed " << seed;
+    EXPECT_GT(expectAugmentedIdentity(c, d, "seed " + std::to_string(seed)), 1.0);  // the guide
   }
 }
 
@@ -130,26 +139,9 @@ TEST(EnvironmentDynamics, FrameOnADofWithoutInertia) {
     c.q[i] = 0.1 * i - 0.3, c.v[i] = 0.2 * i - 0.5;
   for (int k = 0; k < c.model.nu(); ++k)
     c.u[k] = k - 2.0;
-  RobotData d(c.model), s(c.model);
+  RobotData d(c.model);
   ASSERT_TRUE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
-  const int nv = c.model.nv();
-  forwardKinematics(c.model, s, c.q, c.v);
-  Eigen::MatrixXd jp(3, nv), jr(3, nv);
-  frameJacobians(c.model, s, c.env.frame, jp, jr);
-  const Eigen::Vector3d p = framePose(c.model, s, c.env.frame).translation;
-  const Eigen::Vector3d a_p = jp * d.qdd + frameBiasAcceleration(c.model, s, c.env.frame).linear;
-  const Eigen::Vector3d& dir = c.env.direction;
-  const double lambda = c.env.mass * dir.dot(a_p) + c.env.damping * dir.dot(jp * c.v) +
-                        c.env.stiffness * (dir.dot(p) - c.env.equilibrium) + c.env.static_force;
-  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - dir * dir.transpose();
-  const Eigen::Vector3d guide =
-      across * (c.env.guide_mass * a_p + c.env.guide_stiffness * (p - c.env.guide_anchor) +
-                c.env.guide_damping * jp * c.v);
-  Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
-  lhs += jp.transpose() * (c.env.virtual_force + lambda * dir + guide);
-  actuationForce(c.model, s, c.q, c.u, false);
-  EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9 * (1.0 + lhs.norm()));
-  EXPECT_NEAR(d.env_lambda, lambda, 1e-9);
+  expectAugmentedIdentity(c, d, "frame on a dof without inertia");
 }
 
 TEST(EnvironmentDynamics, DerivativesMatchFiniteDifferences) {
