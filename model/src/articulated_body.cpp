@@ -1,5 +1,6 @@
 #include "articulated_body.h"
 
+#include <cmath>
 #include <limits>
 
 #include "passes.h"
@@ -84,14 +85,18 @@ bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRe
   }
   Vector6d root;
   rootAcceleration(model, true, root);
+  bool finite = true;
   for (int i = 0; i < nv; ++i) {
     const int p = model.dof(i).parent;
     const Vector6d& ap = p < 0 ? root : data.acceleration[p];
     const double qdd = data.aba_torque[i] - data.aba_u[i].dot(ap);
     data.qdd[i] = qdd;
+    finite = finite && std::isfinite(qdd);
     data.acceleration[i] = ap + data.aba_bias_acceleration[i] + data.motion_subspace[i] * qdd;
   }
-  return true;
+  // a NaN or inf in q, v or tau: the pivots catch it where they read it, the unit-subspace
+  // ones (a single entry of IA) not always
+  return finite;
 }
 
 }  // namespace aimpc::model::detail

@@ -26,7 +26,8 @@ struct BodyLoad {
 
 // Requires kinematicsPass(q) and velocityPass(v). tau: size nv [N m | N], the generalized
 // force S^T u + f_ext. Writes qdd [rad/s^2 | m/s^2] into data.qdd and the spatial accelerations
-// into data.acceleration. Returns false (qdd left non-finite) when some D_i is not positive.
+// into data.acceleration. Returns false (qdd left non-finite) when some D_i is not positive or
+// qdd is not finite (NaN or inf in q, v or tau).
 bool articulatedBodyPass(const RobotModel& model, RobotData& data, ConstVectorRef v,
                          ConstVectorRef tau, const BodyLoad* load = nullptr);
 

@@ -75,9 +75,10 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
     load.force.tail<3>() = f;
   }
   if (!detail::articulatedBodyPass(model, data, v, data.tau, &load)) return false;
-  Eigen::Vector3d pddot = g + w.cross(pdot);
+  Eigen::Vector3d pddot = Eigen::Vector3d::Zero();  // a frame on the world stays where it is
   if (k >= 0) {
     const Vector6d& a = data.acceleration[k];
+    pddot = g + w.cross(pdot);
     pddot += a.tail<3>() + a.head<3>().cross(p);
   }
   data.env_lambda = e.mass * dir.dot(pddot) + e.damping * xdot + e.stiffness * (x - e.equilibrium) +
@@ -134,8 +135,10 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
   Vector6d root;
   detail::rootAcceleration(model, true, root);
   const Eigen::Vector3d p = framePose(model, data, e.frame).translation;
-  const Vector6d& vk = data.velocity[k];
-  const Vector6d ak = data.acceleration[k] - root;  // without gravity: the classical part
+  const Vector6d zero = Vector6d::Zero();  // a frame on the world (k = -1) does not move
+  const Vector6d& vk = k >= 0 ? data.velocity[k] : zero;
+  // without gravity: the classical part
+  const Vector6d ak = k >= 0 ? Vector6d(data.acceleration[k] - root) : zero;
   const Eigen::Vector3d w = vk.head<3>(), vo = vk.tail<3>();
   const Eigen::Vector3d alpha = ak.head<3>();
   const Eigen::Vector3d pdot = vo + w.cross(p);
@@ -153,7 +156,6 @@ bool environmentForwardDynamicsDerivatives(const RobotModel& model, RobotData& d
   data.env_n.setZero();
   data.env_dlambda_dq.setZero();
   data.env_dlambda_dv.setZero();
-  const Vector6d zero = Vector6d::Zero();
   for (int j = k; j >= 0; j = model.dof(j).parent) {
     const int pj = model.dof(j).parent;
     const Vector6d& vp = pj < 0 ? zero : data.velocity[pj];

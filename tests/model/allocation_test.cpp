@@ -1,6 +1,7 @@
 // No heap allocation in the hot-path algorithms after RobotData is constructed.
 #include <gtest/gtest.h>
 
+#include "aimpc/model/environment_dynamics.h"
 #include "aimpc/model/forward_dynamics.h"
 #include "aimpc/model/frame_kinematics.h"
 #include "aimpc/model/generalized_momentum.h"
@@ -19,6 +20,10 @@ TEST(Allocation, DynamicsAndLinearizationAllocateNothing) {
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(nx, -0.5, 0.5), u = Eigen::VectorXd::Ones(nu);
   Eigen::MatrixXd a(nx, nx), b(nx, nu), jp(3, nv), jr(3, nv);
   const int f = model.frameIndex("tip");
+  EnvironmentParameters env;  // with the guide: every term of the robot-environment model
+  env.frame = f;
+  env.mass = 2.0, env.damping = 13.0, env.stiffness = 40.0, env.static_force = -2.0;
+  env.guide_mass = 20.0, env.guide_stiffness = 300.0, env.guide_damping = 30.0;
   const auto run = [&] {
     forwardDynamics(model, data, x.head(nv), x.tail(nv), u);
     stateSpaceJacobians(model, data, x, u, a, b);
@@ -27,6 +32,8 @@ TEST(Allocation, DynamicsAndLinearizationAllocateNothing) {
     forwardKinematics(model, data, x.head(nv), x.tail(nv));
     frameJacobians(model, data, f, jp, jr);
     frameBiasAcceleration(model, data, f);
+    environmentForwardDynamics(model, data, env, x.head(nv), x.tail(nv), u);
+    environmentForwardDynamicsDerivatives(model, data, env, x.head(nv), x.tail(nv), u);
   };
   run();
   testing::AllocationScope scope;

@@ -79,7 +79,7 @@ double expectAugmentedIdentity(const Case& c, const RobotData& d, const std::str
   Eigen::VectorXd lhs = inverseDynamics(c.model, s, c.q, c.v, d.qdd);
   lhs += jp.transpose() * (c.env.virtual_force + lambda * dir + guide);
   actuationForce(c.model, s, c.q, c.u, false);
-  EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9 * (1.0 + lhs.norm())) << what;
+  EXPECT_LT((lhs - s.actuation_force).norm(), 1e-9) << what;
   return guide.norm();
 }
 
@@ -142,6 +142,27 @@ TEST(EnvironmentDynamics, FrameOnADofWithoutInertia) {
   RobotData d(c.model);
   ASSERT_TRUE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
   expectAugmentedIdentity(c, d, "frame on a dof without inertia");
+}
+
+// An environment frame fixed in the world (parent dof -1): the robot does not move it, so the
+// environment exerts no force through J = 0 and lambda is its spring, static force and
+// nothing of m, b; the derivatives are the robot's alone.
+TEST(EnvironmentDynamics, FrameOnTheWorld) {
+  Case c = makeCase(3);
+  RobotDescription desc = randomRobot(3, 3 + 3 % 3, true);
+  desc.frames.push_back({"world", -1, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.3, 0.1, 0.9)});
+  c.model = RobotModel(desc);
+  c.env.frame = c.model.frameIndex("world");
+  RobotData d(c.model), r(c.model);
+  ASSERT_TRUE(environmentForwardDynamics(c.model, d, c.env, c.q, c.v, c.u));
+  expectAugmentedIdentity(c, d, "frame on the world");
+  const double x = c.env.direction.dot(Eigen::Vector3d(0.3, 0.1, 0.9));
+  EXPECT_NEAR(d.env_lambda, c.env.stiffness * (x - c.env.equilibrium) + c.env.static_force, 1e-12);
+  ASSERT_TRUE(environmentForwardDynamicsDerivatives(c.model, d, c.env, c.q, c.v, c.u));
+  ASSERT_TRUE(forwardDynamicsDerivatives(c.model, r, c.q, c.v, c.u));
+  EXPECT_LT(relativeError(d.dqdd_dq(), r.dqdd_dq()), 1e-12);
+  EXPECT_LT(relativeError(d.dqdd_dv(), r.dqdd_dv()), 1e-12);
+  EXPECT_LT(relativeError(d.dqdd_du(), r.dqdd_du()), 1e-12);
 }
 
 TEST(EnvironmentDynamics, DerivativesMatchFiniteDifferences) {

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <string>
+
 #include "aimpc/model/actuation.h"
 #include "aimpc/model/inverse_dynamics.h"
 #include "finite_difference.h"
@@ -125,6 +128,41 @@ TEST(ForwardDynamics, UnitSubspaceShortcutGivesTheGeneralPassValues) {
     EXPECT_EQ(au, ag) << k;
     EXPECT_EQ(bu, bg) << k;
   }
+}
+
+// A gantry of three prismatic dofs along x, y, z takes the unit-subspace shortcut at every dof,
+// whose pivots read a single entry of IA: a NaN or inf in q, v or u still makes the pass fail.
+TEST(ForwardDynamics, NonFiniteInputFailsOnTheUnitSubspaceShortcut) {
+  RobotDescription desc;
+  for (int i = 0; i < 3; ++i) {
+    DofDescription d;
+    d.name = "slide_" + std::to_string(i);
+    d.type = JointType::kPrismatic;
+    d.parent = i - 1;
+    d.axis = Eigen::Vector3d::Unit(i);
+    d.mass = 1.0 + i;
+    d.com = Eigen::Vector3d(0.1, -0.2, 0.3);
+    d.inertia_com = 0.01 * Eigen::Matrix3d::Identity();
+    desc.dofs.push_back(d);
+    desc.inputs.push_back({"f_" + std::to_string(i), InputKind::kJoint, i, 1.0, 10.0});
+  }
+  const RobotModel model(desc);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(model.traits(i).unit_subspace, 3 + i);
+  RobotData data(model);
+  const Eigen::Vector3d q(0.1, -0.2, 0.3), v(0.5, 0.1, -0.4), u(1.0, 2.0, -3.0);
+  ASSERT_TRUE(forwardDynamics(model, data, q, v, u));
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    for (int i = 0; i < 3; ++i) {
+      Eigen::Vector3d qb = q, vb = v, ub = u;
+      qb[i] = bad;
+      EXPECT_FALSE(forwardDynamics(model, data, qb, v, u)) << "q " << i << " " << bad;
+      vb[i] = bad;
+      EXPECT_FALSE(forwardDynamics(model, data, q, vb, u)) << "v " << i << " " << bad;
+      ub[i] = bad;
+      EXPECT_FALSE(forwardDynamics(model, data, q, v, ub)) << "u " << i << " " << bad;
+    }
 }
 
 // A massless, armature-free leaf joint makes M singular: an articulated pivot D_i = 0.

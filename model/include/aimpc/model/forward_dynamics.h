@@ -14,7 +14,7 @@
 namespace aimpc::model {
 
 // Returns false (and leaves qdd non-finite) when M is not positive definite (an articulated
-// pivot D_i <= 0).
+// pivot D_i <= 0) or qdd is not finite (NaN or inf in q, v or u).
 bool forwardDynamics(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
                      ConstVectorRef u);
 // Computes qdd and its derivatives. Returns false when M is not positive definite.
