@@ -75,11 +75,12 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
     load.force.tail<3>() = f;
   }
   if (!detail::articulatedBodyPass(model, data, v, data.tau, &load)) return false;
-  Eigen::Vector3d pddot = Eigen::Vector3d::Zero();  // a frame on the world stays where it is
+  Eigen::Vector3d pddot = g + w.cross(pdot);
   if (k >= 0) {
     const Vector6d& a = data.acceleration[k];
-    pddot = g + w.cross(pdot);
     pddot += a.tail<3>() + a.head<3>().cross(p);
+  } else {
+    pddot.setZero();  // a frame on the world stays where it is
   }
   data.env_lambda = e.mass * dir.dot(pddot) + e.damping * xdot + e.stiffness * (x - e.equilibrium) +
                     e.static_force;
