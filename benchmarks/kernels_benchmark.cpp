@@ -76,7 +76,8 @@ BENCHMARK(forwardDynamicsDerivatives)->ArgName("robot")->DenseRange(0, 1);
 
 // The manipulator's forward dynamics with the robot-environment model of eq. 8 at the grasp
 // (`--problem ballbot-environment`'s load: 2 kg, 13 N s/m, -2 N along world x), and its
-// derivatives (A, B): the mass-matrix form, not the articulated-body pass.
+// derivatives (A, B): the articulated-body pass with the environment as a load on the grasp's
+// body; the derivatives also form Mt = M + J^T Lambda J for their solve.
 model::EnvironmentParameters benchEnvironment(const model::RobotModel& robot) {
   model::EnvironmentParameters e;
   e.frame = robot.frameIndex("grasp");

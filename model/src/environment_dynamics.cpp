@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "aimpc/model/actuation.h"
 #include "aimpc/model/all_finite.h"
 #include "aimpc/model/dense_cholesky.h"
 #include "aimpc/model/frame_kinematics.h"
@@ -86,6 +85,9 @@ bool solve(const RobotModel& model, RobotData& data, const EnvironmentParameters
                     e.static_force;
   data.env_guide_force = across(
       e, e.guide_mass * pddot + e.guide_damping * pdot + e.guide_stiffness * (p - e.guide_anchor));
+  // The pass has already failed on a non-finite qdd. The check stays because without it g++
+  // contracts this function's products into FMAs differently, and that rounding moves the
+  // closed-loop results.
   if (!allFinite(data.qdd)) return false;
   if (!with_derivative) return true;
   // Mt = M + m j j^T + m_g (P J)^T (P J), with (P J)^T (P J) = J^T J - j j^T, over the lower

@@ -17,7 +17,7 @@ namespace aimpc::model {
 // pivot D_i <= 0) or qdd is not finite (NaN or inf in q, v or u).
 bool forwardDynamics(const RobotModel& model, RobotData& data, ConstVectorRef q, ConstVectorRef v,
                      ConstVectorRef u);
-// Computes qdd and its derivatives. Returns false when M is not positive definite.
+// Computes qdd and its derivatives. Returns false as forwardDynamics does.
 bool forwardDynamicsDerivatives(const RobotModel& model, RobotData& data, ConstVectorRef q,
                                 ConstVectorRef v, ConstVectorRef u);
 // Continuous-time Jacobians of f(x, u) = [v; qddot], x = [q; v]: A (nx x nx), B (nx x nu).
